@@ -290,7 +290,7 @@ impl DelayedTransferFunction {
         }
         let h = uniform_step(t)?;
         crate::error::check_finite("input", u)?;
-        let mut sim = DelaySimulator::new(&self.tf, self.delay, h)?;
+        let mut sim = DelaySimulator::new(&self.tf, self.delay, h, t.len())?;
         Ok(u.iter().map(|&uk| sim.step(uk)).collect())
     }
 }
@@ -472,6 +472,10 @@ pub(crate) fn uniform_step(t: &[f64]) -> Result<f64> {
 
 /// Sample-by-sample simulator of `G(s)·e^(−Ls)` under a ZOH input of step `h` (exact, see the
 /// module docs). `step(u_k)` returns `y_k` and advances to `k + 1`.
+///
+/// The delay line holds min(m, steps) + 2 inputs for a delay of m samples: a delay longer
+/// than the `steps` the caller will take only ever reads zeros, so memory follows the
+/// output, not the delay (a 1e6 s dead time on a 1 ms grid no longer asks for 8 GB).
 pub(crate) struct DelaySimulator {
     phi: DMatrix<f64>,
     g1: DVector<f64>,
@@ -488,7 +492,9 @@ pub(crate) struct DelaySimulator {
 }
 
 impl DelaySimulator {
-    pub(crate) fn new(tf: &TransferFunction, delay: f64, h: f64) -> Result<Self> {
+    /// `steps` is the most calls of [`DelaySimulator::step`] the caller makes (past that,
+    /// a delay longer than `steps` samples would read a too-short line).
+    pub(crate) fn new(tf: &TransferFunction, delay: f64, h: f64, steps: usize) -> Result<Self> {
         let ss = tf.to_state_space()?;
         let n = ss.states();
         let ratio = delay / h;
@@ -499,8 +505,16 @@ impl DelaySimulator {
         } else {
             ratio
         };
-        let m = ratio.floor() as usize;
-        let f = ratio - m as f64;
+        // `as usize` saturates for an absurd ratio (1e300 s over 1e-300 s); the line is capped
+        // by `steps` below, and a delay of `steps` samples or more is all zeros anyway.
+        let whole = ratio.floor();
+        let f = ratio - whole;
+        let m = if whole < steps as f64 {
+            whole as usize
+        } else {
+            steps
+        };
+        let f = if m == steps { 0.0 } else { f };
         let fractional = f > 0.0;
         let (phi, g1, g2) = if n == 0 {
             (DMatrix::zeros(0, 0), DVector::zeros(0), DVector::zeros(0))
@@ -527,7 +541,7 @@ impl DelaySimulator {
             d: ss.d()[(0, 0)],
             x: DVector::zeros(n),
             tmp: DVector::zeros(n),
-            line: vec![0.0; m + 2],
+            line: vec![0.0; m.saturating_add(2)],
             head: 0,
             m,
             fractional,
@@ -640,7 +654,7 @@ mod tests {
         let g = TransferFunction::new(&[1.0], &[1.0, 1.0]).unwrap();
         let h = 0.01;
         for delay in [0.0, 0.05, 0.053, 0.1234] {
-            let mut sim = DelaySimulator::new(&g, delay, h).unwrap();
+            let mut sim = DelaySimulator::new(&g, delay, h, 300).unwrap();
             for k in 0..300 {
                 let y = sim.step(1.0);
                 let t = k as f64 * h;

@@ -297,6 +297,42 @@ pub enum Error {
         /// The documented limit.
         limit: usize,
     },
+
+    // ---- issue 12, time-domain half (simulate, response, integrate, control, tuning) ----
+    /// A computed signal (a response sample, a state) exceeds the range of `f64` although
+    /// every input was finite: the true result is too large to represent.
+    #[error("{what} overflows the range of f64 at t = {t:.4e}: the system is unstable or the horizon too long for these values; shorten the time grid or rescale the model")]
+    SignalOverflow {
+        /// Which signal.
+        what: &'static str,
+        /// The first time at which it is not finite, s.
+        t: f64,
+    },
+
+    /// The user's model returned a non-finite derivative (NaN or ∞) from a finite state, for
+    /// every step size tried: the fault is in the model (division by zero, a square root or
+    /// logarithm of a negative number, an overflow inside the model), not the integrator.
+    #[error("the model returned a non-finite derivative (NaN or infinity) near t = {t:.6e} from a finite state, for every step size tried: check the model for a division by zero or a function outside its domain at that state")]
+    ModelNonFinite {
+        /// The time reached (the last accepted step).
+        t: f64,
+    },
+
+    /// A fixed step lies outside the explicit method's stability region for this system:
+    /// the state is growing because of the step, not because of the dynamics, so the result
+    /// would be meaningless (finite but wrong).
+    #[error("the fixed step h = {h:.4e} at t = {t:.6e} is outside the method's stability region (estimated |h·λ| = {h_lambda:.3e}): use a step below {h_max:.3e} s or an adaptive method (Dopri5, Rodas4)")]
+    StepOutsideStability {
+        /// The time at the start of the step.
+        t: f64,
+        /// The step size.
+        h: f64,
+        /// The estimated |h·λ| of the fastest mode (λ from the stage derivatives).
+        h_lambda: f64,
+        /// The largest step the estimate allows.
+        h_max: f64,
+    },
+    // ---- end of issue 12, time-domain half ----
 }
 
 /// Checks that every value is finite; `what` names the input in the error.

@@ -58,14 +58,24 @@
 
 use crate::control::Controller;
 use crate::integrate::{
-    check_dimension, Dopri5, Dopri5Options, FixedStep, IntegrationStats, OdeSystem, Rk4,
-    StateVector,
+    check_dimension, max_abs, Dopri5, Dopri5Options, FixedStep, IntegrationStats, OdeSystem, Rk4,
+    StabilityGuard, StateVector,
 };
 use crate::linearize::{NumericModel, MAX_INPUTS};
 use crate::{Error, Result};
 
 /// The most plant outputs the simulator keeps on the stack.
 pub const MAX_OUTPUTS: usize = 16;
+
+/// Default of [`SimulationOptions::max_samples`]: the most samples N + 1 = round(duration/Ts) + 1
+/// a run records (10⁷: 1 h at 0.36 ms). The records take about
+/// `8·(1 + 3·outputs + inputs + states)` bytes per sample (≈ 0.5 GB at this limit for a
+/// 2-state SISO plant); the count is checked before anything is allocated.
+pub const MAX_SIMULATION_SAMPLES: usize = 10_000_000;
+
+/// The most integrator steps a run may take in total with RK4: samples × substeps
+/// (a bound on the run time; Dopri5 is bounded by its own `max_steps` per interval).
+pub const MAX_SIMULATION_STEPS: usize = 1_000_000_000;
 
 /// A scalar signal of time: set points and disturbances.
 ///
@@ -335,6 +345,9 @@ pub struct SimulationOptions<'a> {
     pub noise: Option<MeasurementNoise>,
     /// Integrator between samples (default RK4, one step per sample).
     pub integrator: Integrator,
+    /// The most samples a run may record (checked before allocating). Default
+    /// [`MAX_SIMULATION_SAMPLES`]; raise it for longer runs if the memory is there.
+    pub max_samples: usize,
 }
 
 impl Default for SimulationOptions<'_> {
@@ -348,6 +361,7 @@ impl Default for SimulationOptions<'_> {
             actuator: Actuator::default(),
             noise: None,
             integrator: Integrator::default(),
+            max_samples: MAX_SIMULATION_SAMPLES,
         }
     }
 }
@@ -362,7 +376,7 @@ impl SimulationOptions<'_> {
                 reason: "the sample time must be finite and > 0",
             });
         }
-        if !(self.duration.is_finite() && self.duration >= ts) {
+        if !(self.duration.is_finite() && self.duration >= ts * (1.0 - 1e-12)) {
             return Err(Error::InvalidParameter {
                 name: "duration",
                 value: self.duration,
@@ -370,11 +384,18 @@ impl SimulationOptions<'_> {
             });
         }
         let a = self.actuator;
-        if a.min.is_nan() || a.max.is_nan() || a.max < a.min {
+        if a.min.is_nan() || a.max.is_nan() || a.max < a.min || a.min == f64::INFINITY {
             return Err(Error::InvalidParameter {
                 name: "actuator.max",
                 value: a.max,
                 reason: "actuator limits must satisfy min <= max (use infinities for none)",
+            });
+        }
+        if a.max == f64::NEG_INFINITY {
+            return Err(Error::InvalidParameter {
+                name: "actuator.max",
+                value: a.max,
+                reason: "the upper actuator limit must be above -infinity",
             });
         }
         if a.rate.is_nan() || a.rate <= 0.0 {
@@ -412,7 +433,33 @@ impl SimulationOptions<'_> {
         {
             s.validate()?;
         }
-        Ok((self.duration / ts).round() as usize)
+        // The count in floating point first: duration/Ts may be far beyond usize (1e300/1e-10)
+        // and an `as usize` would saturate, and N + 1 overflow.
+        let intervals = (self.duration / ts).round();
+        let limit = self.max_samples.min(usize::MAX - 1);
+        if !(intervals + 1.0 <= limit as f64) {
+            return Err(Error::TooLarge {
+                what: "samples of the simulation (round(duration / sample_time) + 1)",
+                requested: if intervals < usize::MAX as f64 {
+                    intervals as usize + 1
+                } else {
+                    usize::MAX
+                },
+                limit,
+            });
+        }
+        let intervals = intervals as usize;
+        if let Integrator::Rk4 { substeps } = self.integrator {
+            let steps = intervals.checked_mul(substeps);
+            if steps.is_none_or(|s| s > MAX_SIMULATION_STEPS) {
+                return Err(Error::TooLarge {
+                    what: "RK4 steps of the simulation (samples x substeps)",
+                    requested: steps.unwrap_or(usize::MAX),
+                    limit: MAX_SIMULATION_STEPS,
+                });
+            }
+        }
+        Ok(intervals)
     }
 }
 
@@ -686,6 +733,30 @@ fn check_sizes(m: usize, p: usize, o: &SimulationOptions<'_>) -> Result<()> {
     Ok(())
 }
 
+/// Errors if a signal function returned a non-finite value at this sample (a set point, an
+/// output disturbance, or an input disturbance seen through `uy`), or the output is not finite.
+fn check_signal_values(r: &[f64], y: &[f64], uy: &[f64]) -> Result<()> {
+    if let Some(index) = r.iter().position(|v| !v.is_finite()) {
+        return Err(Error::NonFinite {
+            what: "set point signal value (index = output channel)",
+            index,
+        });
+    }
+    if let Some(index) = uy.iter().position(|v| !v.is_finite()) {
+        return Err(Error::NonFinite {
+            what: "input disturbance signal value (index = input channel)",
+            index,
+        });
+    }
+    if let Some(index) = y.iter().position(|v| !v.is_finite()) {
+        return Err(Error::NonFinite {
+            what: "plant output plus output disturbance (index = output channel)",
+            index,
+        });
+    }
+    Ok(())
+}
+
 /// Records sized for `samples` entries, allocated up front.
 fn records<S>(samples: usize, p: usize, m: usize) -> SimulationResult<S> {
     let rows = |k: usize| {
@@ -721,7 +792,11 @@ fn add_stats(total: &mut IntegrationStats, s: IntegrationStats) {
 /// - [`Error::InvalidParameter`] for invalid options (sample time, limits, signals, noise);
 /// - [`Error::DimensionMismatch`] when `x0` or a signal/noise vector does not fit the plant, or
 ///   the plant has more than [`MAX_INPUTS`] inputs / [`MAX_OUTPUTS`] outputs;
-/// - [`Error::NonFinite`] for a non-finite `x0`;
+/// - [`Error::NonFinite`] for a non-finite `x0`, a controller that returns NaN, or a signal
+///   (set point, disturbance) or plant output that is not finite at a sample;
+/// - [`Error::TooLarge`] when the run would record more than
+///   [`SimulationOptions::max_samples`] samples (default [`MAX_SIMULATION_SAMPLES`]), or RK4
+///   would take more than [`MAX_SIMULATION_STEPS`] steps (both checked before allocating);
 /// - integration errors ([`Error::NonFiniteState`], [`Error::MaxStepsReached`], …) with the
 ///   time reached, when the loop diverges.
 // Channel loops index several parallel buffers at once.
@@ -746,6 +821,7 @@ where
     let act = options.actuator;
     let mut out = records::<S>(samples + 1, p, m);
     let mut rk4 = Rk4::<S>::new();
+    let mut guard = StabilityGuard::default();
     let mut dopri = match &options.integrator {
         Integrator::Dopri5(o) => Some(Dopri5::<S>::new(o.clone())?),
         Integrator::Rk4 { .. } => None,
@@ -779,6 +855,7 @@ where
             ym[i] = y[i];
             r[i] = channel(&options.setpoint, i, t);
         }
+        check_signal_values(&r[..p], &y[..p], &uy[..m])?;
         if let (Some(rng), Some(noise)) = (rng.as_mut(), options.noise.as_ref()) {
             for (i, v) in ym.iter_mut().enumerate().take(p) {
                 let s = if noise.std_dev.len() == 1 {
@@ -791,6 +868,13 @@ where
         }
         controller.update(&r[..p], &ym[..p], ts, &mut v[..m]);
         for i in 0..m {
+            if v[i].is_nan() {
+                // clamp passes NaN through: refuse instead of feeding it to the plant
+                return Err(Error::NonFinite {
+                    what: "controller output (a NaN command; index = plant input)",
+                    index: i,
+                });
+            }
             let mut ui = v[i].clamp(act.min, act.max);
             if act.rate.is_finite() {
                 let du = act.rate * ts;
@@ -819,13 +903,20 @@ where
             None => {
                 let h = ts / substeps as f64;
                 for j in 0..substeps {
+                    let before = max_abs(x.as_slice());
                     rk4.step(&held, t + j as f64 * h, &mut x, h);
+                    if x.as_slice().iter().any(|v| !v.is_finite()) {
+                        return Err(Error::NonFiniteState { t: t_next });
+                    }
+                    guard.check(
+                        FixedStep::<S>::stability_estimate(&rk4),
+                        max_abs(x.as_slice()) > before,
+                        t + j as f64 * h,
+                        h,
+                    )?;
                 }
                 out.stats.rhs_evaluations += 4 * substeps;
                 out.stats.accepted_steps += substeps;
-                if x.as_slice().iter().any(|v| !v.is_finite()) {
-                    return Err(Error::NonFiniteState { t: t_next });
-                }
             }
         }
     }

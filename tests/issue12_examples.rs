@@ -92,3 +92,358 @@ fn decreasing_time_vectors_are_refused() {
         Err(kendali::Error::NonIncreasingTime { index: 1, .. })
     ));
 }
+
+// ===================================================================================
+// Issue 12, time-domain half (branch i12time): simulate, response, delay, integrate,
+// control, tuning, linearize. One test per listed example of these modules.
+// ===================================================================================
+mod time_half {
+    use kendali::control::{
+        AntiWindup, DerivativeFilter, Discretization, ParallelGains, Pid, PidOptions,
+    };
+    use kendali::delay::DelayedTransferFunction;
+    use kendali::integrate::{ClosureSystem, Dopri5, Dopri5Options, FixedStep, Rk4};
+    use kendali::plants::DcMotor;
+    use kendali::simulate::{simulate, Signal, SimulationOptions};
+    use kendali::{Error, TransferFunction};
+
+    fn p_controller() -> Pid<f64> {
+        Pid::new(
+            ParallelGains {
+                kp: 1.0,
+                ki: 0.0,
+                kd: 0.0,
+            },
+            PidOptions::default(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn simulate_with_a_count_beyond_usize_is_too_large_not_a_hang() {
+        // Ts = 1e-10 over 1e300 s: (duration/Ts) saturated `as usize`, then N + 1 overflowed
+        // (panic with overflow checks) or wrapped to 0 (an endless loop in release)
+        let o = SimulationOptions {
+            sample_time: 1e-10,
+            duration: 1e300,
+            ..Default::default()
+        };
+        let r = simulate(&DcMotor::published(), &mut p_controller(), [0.0, 0.0], &o);
+        assert!(matches!(r, Err(Error::TooLarge { .. })), "{r:?}");
+    }
+
+    #[test]
+    fn simulate_checks_the_sample_count_before_allocating() {
+        // Ts = 1e-12 over 10 s: 1e13 samples, 80 TB of records asked for up front
+        let o = SimulationOptions {
+            sample_time: 1e-12,
+            duration: 10.0,
+            ..Default::default()
+        };
+        let r = simulate(&DcMotor::published(), &mut p_controller(), [0.0, 0.0], &o);
+        match r {
+            Err(Error::TooLarge {
+                requested, limit, ..
+            }) => assert!(requested > limit && limit == kendali::simulate::MAX_SIMULATION_SAMPLES),
+            other => panic!("{other:?}"),
+        }
+        // the limit can be raised
+        let o = SimulationOptions {
+            sample_time: 1e-3,
+            duration: 1.0,
+            max_samples: 500,
+            ..Default::default()
+        };
+        let r = simulate(&DcMotor::published(), &mut p_controller(), [0.0, 0.0], &o);
+        assert!(
+            matches!(
+                r,
+                Err(Error::TooLarge {
+                    requested: 1001,
+                    ..
+                })
+            ),
+            "{r:?}"
+        );
+    }
+
+    #[test]
+    fn a_step_response_that_overflows_is_an_error() {
+        let g = TransferFunction::new(&[1.0], &[1.0, -10.0]).unwrap(); // e^(10t)
+        let t = kendali::response::linspace(0.0, 100.0, 1001).unwrap();
+        let r = g.step_response(&t);
+        match r {
+            Err(Error::SignalOverflow { t, .. }) => assert!(t > 60.0 && t < 80.0, "{t}"),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_huge_dead_time_does_not_allocate_its_delay_line() {
+        // 1e6 s on a 1 ms grid was a 1e9-sample (8 GB) line for a 3-sample answer
+        let g = DelayedTransferFunction::fopdt(1.0, 1e6, 1.0).unwrap();
+        let y = g.step_response(&[0.0, 1e-3, 2e-3]).unwrap();
+        assert_eq!(y, vec![0.0; 3]);
+        // and one at the far end of the grid still arrives on time
+        let g = DelayedTransferFunction::new(TransferFunction::gain(1.0), 2.0).unwrap();
+        let y = g.step_response(&[0.0, 1.0, 2.0, 3.0]).unwrap();
+        assert_eq!(y, vec![0.0, 0.0, 1.0, 1.0]);
+    }
+
+    #[test]
+    fn rk4_outside_its_stability_region_is_an_error_not_a_huge_ok() {
+        // x' = −100 x with h = 0.1: |h·λ| = 10, the RK4 amplification is 291 per step, and
+        // the result was |x| ~ 1e246 returned as Ok
+        let sys = ClosureSystem::new(1, |_t, x: &[f64], dx: &mut [f64]| dx[0] = -100.0 * x[0]);
+        let t: Vec<f64> = (0..=100).map(|k| k as f64 * 0.1).collect();
+        let r = Rk4::new().integrate(&sys, &[1.0], &t);
+        match r {
+            Err(e @ Error::StepOutsideStability { .. }) => {
+                let Error::StepOutsideStability {
+                    h_lambda, h_max, ..
+                } = e
+                else {
+                    unreachable!()
+                };
+                assert!((h_lambda - 10.0).abs() < 1e-9 && h_max < 0.0283, "{e}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // a pendulum with a large step (|ω| grew to 1e297 before)
+        let pend = ClosureSystem::new(2, |_t, x: &[f64], dx: &mut [f64]| {
+            dx[0] = x[1];
+            dx[1] = -400.0 * x[0].sin() - 40.0 * x[1];
+        });
+        let t: Vec<f64> = (0..=2000).map(|k| k as f64 * 0.2).collect();
+        let r = Rk4::new().integrate(&pend, &[1.0, 0.0], &t);
+        assert!(
+            matches!(
+                r,
+                Err(Error::StepOutsideStability { .. }) | Err(Error::NonFiniteState { .. })
+            ),
+            "{:?}",
+            r.map(|s| s.states().last().copied())
+        );
+        // a step inside the region still integrates
+        let t: Vec<f64> = (0..=100).map(|k| k as f64 * 0.01).collect();
+        assert!(Rk4::new().integrate(&sys, &[1.0], &t).is_ok());
+    }
+
+    #[test]
+    fn a_model_returning_nan_is_named_not_called_stiff() {
+        // f(x) = sqrt(1 − t) is NaN past t = 1 whatever the step
+        let sys = ClosureSystem::new(1, |t: f64, _x: &[f64], dx: &mut [f64]| {
+            dx[0] = (1.0 - t).sqrt()
+        });
+        let mut x = [0.0];
+        let r = Dopri5::new(Dopri5Options::default())
+            .unwrap()
+            .advance(&sys, 0.0, &mut x, 2.0);
+        match r {
+            Err(e @ Error::ModelNonFinite { .. }) => {
+                let msg = e.to_string();
+                assert!(!msg.contains("stiff") && msg.contains("model"), "{msg}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    fn pid(g: (f64, f64, f64), o: PidOptions<f64>) -> Pid<f64> {
+        Pid::new(
+            ParallelGains {
+                kp: g.0,
+                ki: g.1,
+                kd: g.2,
+            },
+            o,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn a_huge_ki_without_anti_windup_never_gives_nan() {
+        let o = PidOptions {
+            output_min: -1.0,
+            output_max: 1.0,
+            anti_windup: AntiWindup::None,
+            ..PidOptions::default()
+        };
+        let mut c = pid((1.0, 1e300, 0.0), o);
+        for k in 0..200 {
+            let y = if k < 100 { 0.0 } else { 2.0 };
+            let u = c.update(1.0, y, 1e10).output;
+            assert!(u.is_finite() && (-1.0..=1.0).contains(&u), "k = {k}: {u}");
+        }
+        assert!(c.integral().is_finite());
+    }
+
+    #[test]
+    fn back_calculation_with_a_tiny_tracking_time_stays_bounded() {
+        let o = PidOptions {
+            output_min: -1.0,
+            output_max: 1.0,
+            anti_windup: AntiWindup::BackCalculation {
+                tracking_time: 1e-9,
+            },
+            ..PidOptions::default()
+        };
+        let mut c = pid((1.0, 10.0, 0.0), o);
+        for _ in 0..2000 {
+            let u = c.update(10.0, 0.0, 0.01).output;
+            assert!(u.is_finite() && (-1.0..=1.0).contains(&u));
+        }
+        // dead-beat tracking: the integral makes v = u exactly
+        // P = 10, ΔI = Ki·h·e = 1: I ← I + 1 + (u − v) = u − P = −9
+        assert!((c.integral() + 9.0).abs() < 1e-9, "{}", c.integral());
+        assert_eq!(c.fault_count(), 0);
+    }
+
+    #[test]
+    fn an_unstable_forward_euler_filter_is_refused() {
+        let o = PidOptions {
+            discretization: Discretization::ForwardEuler,
+            derivative_filter: DerivativeFilter::TimeConstant(1e-3),
+            ..PidOptions::default()
+        };
+        let mut c = pid((1.0, 0.0, 1.0), o);
+        assert!(matches!(
+            c.check_sample_time(0.01),
+            Err(Error::MethodNotApplicable { .. })
+        ));
+        for k in 0..100 {
+            let u = c.update((k % 2) as f64, 0.0, 0.01).output;
+            assert!(u.is_finite() && u.abs() < 1e-12, "{u}");
+        }
+        assert_eq!(c.fault_count(), 100);
+    }
+
+    #[test]
+    fn a_limited_pid_never_returns_a_value_outside_its_limits() {
+        let o = PidOptions {
+            output_min: 2.0,
+            output_max: 5.0,
+            ..PidOptions::default()
+        };
+        let mut c = pid((1.0, 1.0, 0.0), o);
+        assert_eq!(c.update(f64::NAN, 0.0, 0.1).output, 2.0); // ignored first sample
+        assert_eq!(c.fault_count(), 1);
+        c.reset();
+        assert_eq!(c.update(0.0, 0.0, -1.0).output, 2.0);
+    }
+
+    #[test]
+    fn nan_set_points_are_rejected() {
+        let mut c = pid((1.0, 1.0, 0.0), PidOptions::default());
+        let before = c.update(1.0, 0.0, 0.1).output;
+        assert_eq!(c.update(f64::NAN, 0.0, 0.1).output, before);
+        assert_eq!(c.fault_count(), 1);
+        let o = SimulationOptions {
+            duration: 0.1,
+            setpoint: vec![Signal::function(|t| if t > 0.05 { f64::NAN } else { 1.0 })],
+            ..Default::default()
+        };
+        let r = simulate(&DcMotor::published(), &mut p_controller(), [0.0, 0.0], &o);
+        assert!(matches!(r, Err(Error::NonFinite { .. })), "{r:?}");
+    }
+
+    #[test]
+    fn a_relay_that_chatters_at_the_sample_rate_reports_no_ku() {
+        // 1/(s + 1): the phase never reaches −180°; the sampled relay chatters every sample
+        let g =
+            DelayedTransferFunction::new(TransferFunction::new(&[1.0], &[1.0, 1.0]).unwrap(), 0.0)
+                .unwrap();
+        let r = kendali::tuning::relay_experiment(&g, &kendali::tuning::RelayOptions::default());
+        assert!(matches!(r, Err(Error::MethodNotApplicable { .. })), "{r:?}");
+    }
+
+    #[test]
+    fn design_sweep_never_reports_ms_below_one() {
+        use kendali::tuning::{DesignSweep, PidDesign, SweepOptions};
+        let g = TransferFunction::new(&[1.0], &[1.0, 1.0]).unwrap();
+        let s = DesignSweep::new(&g, SweepOptions::default()).unwrap();
+        for kp in [1e-3, 1.0, 1e3, 1e6, 1e9] {
+            let d = PidDesign {
+                gains: ParallelGains {
+                    kp,
+                    ki: 0.0,
+                    kd: 0.0,
+                },
+                filter_time_constant: 0.0,
+            };
+            let m = s.evaluate(&[d]);
+            assert!(m[0].ms >= 1.0, "kp = {kp}: Ms = {}", m[0].ms);
+        }
+    }
+
+    #[test]
+    fn optimal_pid_bounds_its_total_work() {
+        use kendali::tuning::{optimal_pid, OptimalOptions};
+        let g = DelayedTransferFunction::fopdt(1.0, 1.0, 1.0).unwrap();
+        let o = OptimalOptions {
+            sample_time: Some(1e-9),
+            ..OptimalOptions::default()
+        };
+        assert!(matches!(optimal_pid(&g, &o), Err(Error::TooLarge { .. })));
+        let o = OptimalOptions {
+            max_evaluations: usize::MAX,
+            ..OptimalOptions::default()
+        };
+        assert!(matches!(optimal_pid(&g, &o), Err(Error::TooLarge { .. })));
+    }
+
+    struct Scaled(f64);
+    impl kendali::linearize::NonlinearModel for Scaled {
+        fn states(&self) -> usize {
+            2
+        }
+        fn inputs(&self) -> usize {
+            1
+        }
+        fn outputs(&self) -> usize {
+            1
+        }
+        fn dynamics<T: kendali::linearize::Scalar>(&self, x: &[T], u: &[T], dx: &mut [T]) {
+            let c = T::from_f64(self.0);
+            dx[0] = c * x[1];
+            dx[1] = c * (u[0] - x[0]);
+        }
+        fn output<T: kendali::linearize::Scalar>(&self, x: &[T], _u: &[T], y: &mut [T]) {
+            y[0] = x[0];
+        }
+    }
+
+    #[test]
+    fn trim_on_overflowing_or_nan_jacobians_is_typed() {
+        use kendali::linearize::{trim, TrimOptions, TrimSpec};
+        let spec = TrimSpec {
+            x: vec![1.0, 0.5],
+            u: vec![0.0],
+            free_states: vec![1],
+            free_inputs: vec![0],
+            ..Default::default()
+        };
+        // entries 1e200: nalgebra's SVD squares them; scaled first, Newton still converges
+        let p = std::panic::catch_unwind(|| trim(&Scaled(1e200), &spec, TrimOptions::default()));
+        let p = p.expect("trim panicked");
+        assert!(
+            p.is_ok() || matches!(p, Err(Error::NonFinite { .. })),
+            "{p:?}"
+        );
+        let nan =
+            std::panic::catch_unwind(|| trim(&Scaled(f64::NAN), &spec, TrimOptions::default()))
+                .expect("trim panicked");
+        assert!(matches!(nan, Err(Error::NonFinite { .. })), "{nan:?}");
+        let zero = TrimOptions {
+            max_iterations: 0,
+            ..TrimOptions::default()
+        };
+        assert!(matches!(
+            trim(&Scaled(1.0), &spec, zero),
+            Err(Error::InvalidParameter {
+                name: "max_iterations",
+                ..
+            })
+        ));
+    }
+}
+// ======================== end of the time-domain half ==============================

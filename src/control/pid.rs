@@ -43,10 +43,25 @@
 //! - **back-calculation** with tracking time `Tt`: after the output is computed the state
 //!   becomes `I ← I + (h/Tt)·(u_k − v_k)` (Åström & Hägglund 2006, §3.5).
 //!
+//! With back-calculation the gain `h/Tt` is capped at 1 (dead-beat tracking: the state
+//! becomes the value that makes `v = u`): for `h > 2·Tt` the uncapped update
+//! `I ← (1 − h/Tt)·I + …` would oscillate with a growing amplitude.
+//!
 //! On the first update after construction or [`reset`](Pid::reset) the memories `x_{k−1}`
 //! and `e_{k−1}` are set to the current sample, so a controller started on a non-zero
-//! measurement gives no derivative kick. A sample with a non-finite set point, measurement or
-//! `dt ≤ 0` is ignored: the state is kept and the previous output returned.
+//! measurement gives no derivative kick.
+//!
+//! # Faults
+//! The output never holds NaN and never leaves `[output_min, output_max]`; before the first
+//! valid sample it is `clamp(0, output_min, output_max)`. A sample is *rejected* (the state is
+//! kept, the previous output returned and [`fault_count`](Pid::fault_count) grows by one)
+//! when its set point, measurement or `dt` is not finite, `dt ≤ 0`, the unsaturated output
+//! `v` is NaN (an overflow of the gains times the signals), the limited output is not finite
+//! (infinite limits and an overflowing `v`), or a forward-Euler derivative filter would be
+//! unstable at this step (`dt ≥ 2·Tf`: the filter pole `1 − dt/Tf` leaves the unit disc;
+//! [`Pid::check_sample_time`] tells in advance). An integral state that would overflow is
+//! kept at its last value (the sample's output is still used) and also counted. The count
+//! is a plain `u32`, readable without `std`.
 //!
 //! # Transfer function
 //! [`Pid::transfer_function`] gives the feedback part (from `e` with `b = c = 1`):
@@ -659,6 +674,18 @@ pub struct Pid<T> {
     last_measurement: T,
     last_output: PidOutput<T>,
     started: bool,
+    fault_count: u32,
+}
+
+/// The output before the first valid sample: 0 moved into the limits.
+fn rest_output<T: Float>(o: &PidOptions<T>) -> PidOutput<T> {
+    let zero = T::zero();
+    PidOutput {
+        output: clamp(zero, o.output_min, o.output_max),
+        proportional: zero,
+        integral: zero,
+        derivative: zero,
+    }
 }
 
 fn filter_time_constant<T: Float>(g: &ParallelGains<T>, f: &DerivativeFilter<T>) -> Result<T> {
@@ -742,13 +769,9 @@ impl<T: Float> Pid<T> {
             previous_error: zero,
             last_setpoint: zero,
             last_measurement: zero,
-            last_output: PidOutput {
-                output: zero,
-                proportional: zero,
-                integral: zero,
-                derivative: zero,
-            },
+            last_output: rest_output(&options),
             started: false,
+            fault_count: 0,
         })
     }
 
@@ -796,8 +819,9 @@ impl<T: Float> Pid<T> {
     /// Computes one sample: set point `r`, measurement `y`, `dt` seconds since the previous
     /// call. Returns the limited output and each term's contribution.
     ///
-    /// A sample with non-finite `r`, `y` or `dt`, or `dt ≤ 0`, is ignored (state kept, the
-    /// previous output returned).
+    /// A sample with non-finite `r`, `y` or `dt`, or `dt ≤ 0`, or one whose result would be
+    /// NaN or unbounded, is rejected (state kept, the previous output returned,
+    /// [`Pid::fault_count`] incremented); see [Faults](self#faults).
     ///
     /// # Examples
     /// ```
@@ -809,23 +833,29 @@ impl<T: Float> Pid<T> {
     /// ```
     pub fn update(&mut self, setpoint: T, measurement: T, dt: T) -> PidOutput<T> {
         if !(setpoint.is_finite() && measurement.is_finite() && dt.is_finite() && dt > T::zero()) {
-            return self.last_output;
+            return self.reject();
         }
         let h = dt;
         let g = self.gains;
         let o = &self.options;
         let zero = T::zero();
         let two: T = constant(2.0);
+        if g.kd != zero
+            && o.discretization == Discretization::ForwardEuler
+            && h >= two * self.filter_time_constant
+        {
+            return self.reject();
+        }
         let e = setpoint - measurement;
         let x = o.derivative_setpoint_weight * setpoint - measurement;
-        if !self.started {
-            self.previous_x = x;
-            self.previous_error = e;
-            self.started = true;
-        }
+        let (previous_x, previous_error) = if self.started {
+            (self.previous_x, self.previous_error)
+        } else {
+            (x, e)
+        };
         let p = g.kp * (o.proportional_setpoint_weight * setpoint - measurement);
         let tf = self.filter_time_constant;
-        let dx = x - self.previous_x;
+        let dx = x - previous_x;
         let d = if g.kd == zero {
             zero
         } else {
@@ -843,7 +873,7 @@ impl<T: Float> Pid<T> {
         let increment_now = match o.discretization {
             Discretization::ForwardEuler => zero,
             Discretization::BackwardEuler => g.ki * h * e,
-            Discretization::Tustin => g.ki * h * (e + self.previous_error) / two,
+            Discretization::Tustin => g.ki * h * (e + previous_error) / two,
         };
         let mut i = self.integral + increment_now;
         let mut v = p + i + d;
@@ -851,7 +881,13 @@ impl<T: Float> Pid<T> {
             i = self.integral;
             v = p + i + d;
         }
+        if v.is_nan() || !d.is_finite() {
+            return self.reject();
+        }
         let u = clamp(v, min, max);
+        if !u.is_finite() {
+            return self.reject();
+        }
         let mut next = i;
         if o.discretization == Discretization::ForwardEuler {
             let inc = g.ki * h * e;
@@ -860,9 +896,16 @@ impl<T: Float> Pid<T> {
             }
         }
         if let AntiWindup::BackCalculation { tracking_time } = o.anti_windup {
-            next = next + h / tracking_time * (u - v);
+            // capped at 1: dead-beat tracking, see the module docs
+            next = next + (h / tracking_time).min(T::one()) * (u - v);
         }
-        self.integral = next;
+        if next.is_finite() {
+            self.integral = next;
+        } else {
+            // the output is valid; only the integral would overflow: keep it
+            self.fault_count = self.fault_count.saturating_add(1);
+        }
+        self.started = true;
         self.derivative = d;
         self.previous_x = x;
         self.previous_error = e;
@@ -875,6 +918,66 @@ impl<T: Float> Pid<T> {
             derivative: d,
         };
         self.last_output
+    }
+
+    /// Rejects a sample: counts it and returns the previous output.
+    fn reject(&mut self) -> PidOutput<T> {
+        self.fault_count = self.fault_count.saturating_add(1);
+        self.last_output
+    }
+
+    /// Samples rejected (or integral updates dropped) since construction or the last
+    /// [`reset`](Pid::reset); see [Faults](self#faults).
+    ///
+    /// # Examples
+    /// ```
+    /// use kendali::control::{ParallelGains, Pid, PidOptions};
+    /// let o = PidOptions { output_min: 2.0, output_max: 5.0, ..PidOptions::default() };
+    /// let mut pid = Pid::new(ParallelGains { kp: 1.0, ki: 0.0, kd: 0.0 }, o)?;
+    /// assert_eq!(pid.update(f64::NAN, 0.0, 0.1).output, 2.0); // rejected: the rest output
+    /// assert_eq!(pid.fault_count(), 1);
+    /// # Ok::<(), kendali::Error>(())
+    /// ```
+    #[must_use]
+    pub fn fault_count(&self) -> u32 {
+        self.fault_count
+    }
+
+    /// Checks that `dt` suits this controller before running it: with a forward-Euler
+    /// derivative filter the filter pole `1 − dt/Tf` is inside the unit disc only for
+    /// `dt < 2·Tf` (samples with a larger `dt` are rejected by [`Pid::update`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a `dt` that is not finite and positive;
+    /// [`Error::MethodNotApplicable`] for a forward-Euler filter with `dt ≥ 2·Tf`.
+    ///
+    /// # Examples
+    /// ```
+    /// use kendali::control::{DerivativeFilter, Discretization, ParallelGains, Pid, PidOptions};
+    /// let o = PidOptions {
+    ///     discretization: Discretization::ForwardEuler,
+    ///     derivative_filter: DerivativeFilter::TimeConstant(0.01),
+    ///     ..PidOptions::default()
+    /// };
+    /// let pid = Pid::new(ParallelGains { kp: 1.0, ki: 0.0, kd: 0.1 }, o)?;
+    /// assert!(pid.check_sample_time(0.001).is_ok());
+    /// assert!(pid.check_sample_time(0.05).is_err());
+    /// # Ok::<(), kendali::Error>(())
+    /// ```
+    pub fn check_sample_time(&self, dt: T) -> Result<()> {
+        if !(dt.is_finite() && dt > T::zero()) {
+            return Err(invalid("dt", dt, "the sample time must be finite and > 0"));
+        }
+        if self.gains.kd != T::zero()
+            && self.options.discretization == Discretization::ForwardEuler
+            && dt >= constant::<T>(2.0) * self.filter_time_constant
+        {
+            return Err(Error::MethodNotApplicable {
+                method: "forward-Euler derivative filter",
+                reason: "the filter is unstable for dt >= 2 Tf: use a shorter sample time, a slower filter, or backward Euler",
+            });
+        }
+        Ok(())
     }
 
     /// Returns the controller to its state right after construction (gains and options kept).
@@ -899,13 +1002,9 @@ impl<T: Float> Pid<T> {
             previous_error: T::zero(),
             last_setpoint: T::zero(),
             last_measurement: T::zero(),
-            last_output: PidOutput {
-                output: T::zero(),
-                proportional: T::zero(),
-                integral: T::zero(),
-                derivative: T::zero(),
-            },
+            last_output: rest_output(&self.options),
             started: false,
+            fault_count: 0,
         };
         *self = fresh;
     }

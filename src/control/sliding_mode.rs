@@ -29,6 +29,14 @@
 //! its rate is bounded by `|Ki|`, so the integral term is continuous even with `sign`, and the
 //! steady state has `s = 0`, hence `e → 0` along `ė = −a·e`.
 //!
+//! # Faults
+//! Both controllers' outputs never hold NaN and never leave `[output_min, output_max]`;
+//! before the first valid sample the output is `clamp(0, output_min, output_max)`. A sample
+//! with a non-finite input or `dt`, `dt ≤ 0`, a NaN law value (an overflow, e.g. `0·∞`) or an
+//! unbounded output (infinite limits) is rejected: the state is kept, the previous output
+//! returned and `fault_count()` grows by one; an integral that would overflow keeps its last
+//! value (also counted).
+//!
 //! # Examples
 //! ```
 //! use kendali::control::{SlidingMode, SlidingModeOptions, SwitchingFunction};
@@ -214,6 +222,14 @@ impl<T: Float> RateMemory<T> {
     }
 }
 
+/// The output before the first valid sample: 0 moved into the limits.
+fn rest<T: Float>(min: T, max: T) -> SlidingModeOutput<T> {
+    SlidingModeOutput {
+        output: clamp(T::zero(), min, max),
+        surface: T::zero(),
+    }
+}
+
 fn usable<T: Float>(values: &[T], dt: T) -> bool {
     dt.is_finite() && dt > T::zero() && values.iter().all(|v| v.is_finite())
 }
@@ -233,6 +249,7 @@ pub struct SlidingMode<T> {
     integral: T,
     rate: RateMemory<T>,
     last: SlidingModeOutput<T>,
+    fault_count: u32,
 }
 
 /// # Construction
@@ -266,14 +283,13 @@ impl<T: Float> SlidingMode<T> {
         }
         options.switching.validate()?;
         check_limits(options.output_min, options.output_max)?;
+        let last = rest(options.output_min, options.output_max);
         Ok(Self {
             options,
             integral: T::zero(),
             rate: RateMemory::new(),
-            last: SlidingModeOutput {
-                output: T::zero(),
-                surface: T::zero(),
-            },
+            last,
+            fault_count: 0,
         })
     }
 }
@@ -294,7 +310,7 @@ impl<T: Float> SlidingMode<T> {
     /// ```
     pub fn update(&mut self, setpoint: T, measurement: T, dt: T) -> SlidingModeOutput<T> {
         if !usable(&[setpoint, measurement], dt) {
-            return self.last;
+            return self.reject();
         }
         let e = setpoint - measurement;
         let e_rate = self.rate.rate(e, dt);
@@ -322,7 +338,7 @@ impl<T: Float> SlidingMode<T> {
             &[setpoint, measurement, setpoint_rate, measurement_rate],
             dt,
         ) {
-            return self.last;
+            return self.reject();
         }
         let e = setpoint - measurement;
         self.rate.previous_error = e;
@@ -350,12 +366,42 @@ impl<T: Float> SlidingMode<T> {
             s = surface_of(sigma);
             v = law(s);
         }
-        self.integral = sigma;
+        let u = clamp(v, o.output_min, o.output_max);
+        if v.is_nan() || !u.is_finite() {
+            return self.reject();
+        }
+        if sigma.is_finite() {
+            self.integral = sigma;
+        } else {
+            self.fault_count = self.fault_count.saturating_add(1);
+        }
         self.last = SlidingModeOutput {
-            output: clamp(v, o.output_min, o.output_max),
+            output: u,
             surface: s,
         };
         self.last
+    }
+
+    /// Rejects a sample: counts it and returns the previous output.
+    fn reject(&mut self) -> SlidingModeOutput<T> {
+        self.fault_count = self.fault_count.saturating_add(1);
+        self.last
+    }
+
+    /// Samples rejected (or integral updates dropped) since construction or the last
+    /// reset; see [Faults](self#faults).
+    ///
+    /// # Examples
+    /// ```
+    /// use kendali::control::{SlidingMode, SlidingModeOptions};
+    /// let mut smc = SlidingMode::new(SlidingModeOptions::<f64>::default())?;
+    /// smc.update(f64::NAN, 0.0, 0.1);
+    /// assert_eq!(smc.fault_count(), 1);
+    /// # Ok::<(), kendali::Error>(())
+    /// ```
+    #[must_use]
+    pub fn fault_count(&self) -> u32 {
+        self.fault_count
     }
 
     /// Returns to the state right after construction.
@@ -372,10 +418,8 @@ impl<T: Float> SlidingMode<T> {
     pub fn reset(&mut self) {
         self.integral = T::zero();
         self.rate = RateMemory::new();
-        self.last = SlidingModeOutput {
-            output: T::zero(),
-            surface: T::zero(),
-        };
+        self.last = rest(self.options.output_min, self.options.output_max);
+        self.fault_count = 0;
     }
 
     /// The options given at construction.
@@ -472,6 +516,7 @@ pub struct SlidingPid<T> {
     integral: T,
     rate: RateMemory<T>,
     last: SlidingModeOutput<T>,
+    fault_count: u32,
 }
 
 impl<T: Float> SlidingPid<T> {
@@ -494,14 +539,13 @@ impl<T: Float> SlidingPid<T> {
         finite("surface_constant", options.surface_constant)?;
         options.switching.validate()?;
         check_limits(options.output_min, options.output_max)?;
+        let last = rest(options.output_min, options.output_max);
         Ok(Self {
             options,
             integral: T::zero(),
             rate: RateMemory::new(),
-            last: SlidingModeOutput {
-                output: T::zero(),
-                surface: T::zero(),
-            },
+            last,
+            fault_count: 0,
         })
     }
 
@@ -517,7 +561,7 @@ impl<T: Float> SlidingPid<T> {
     /// ```
     pub fn update(&mut self, setpoint: T, measurement: T, dt: T) -> SlidingModeOutput<T> {
         if !usable(&[setpoint, measurement], dt) {
-            return self.last;
+            return self.reject();
         }
         let e = setpoint - measurement;
         let e_rate = self.rate.rate(e, dt);
@@ -545,7 +589,7 @@ impl<T: Float> SlidingPid<T> {
             &[setpoint, measurement, setpoint_rate, measurement_rate],
             dt,
         ) {
-            return self.last;
+            return self.reject();
         }
         let e = setpoint - measurement;
         self.rate.previous_error = e;
@@ -565,12 +609,42 @@ impl<T: Float> SlidingPid<T> {
             i = self.integral;
             v = base + i;
         }
-        self.integral = i;
+        let u = clamp(v, o.output_min, o.output_max);
+        if v.is_nan() || !u.is_finite() {
+            return self.reject();
+        }
+        if i.is_finite() {
+            self.integral = i;
+        } else {
+            self.fault_count = self.fault_count.saturating_add(1);
+        }
         self.last = SlidingModeOutput {
-            output: clamp(v, o.output_min, o.output_max),
+            output: u,
             surface: s,
         };
         self.last
+    }
+
+    /// Rejects a sample: counts it and returns the previous output.
+    fn reject(&mut self) -> SlidingModeOutput<T> {
+        self.fault_count = self.fault_count.saturating_add(1);
+        self.last
+    }
+
+    /// Samples rejected (or integral updates dropped) since construction or the last
+    /// reset; see [Faults](self#faults).
+    ///
+    /// # Examples
+    /// ```
+    /// use kendali::control::{SlidingPid, SlidingPidOptions};
+    /// let mut c = SlidingPid::new(SlidingPidOptions::<f64>::default())?;
+    /// c.update(0.0, f64::INFINITY, 0.1);
+    /// assert_eq!(c.fault_count(), 1);
+    /// # Ok::<(), kendali::Error>(())
+    /// ```
+    #[must_use]
+    pub fn fault_count(&self) -> u32 {
+        self.fault_count
     }
 
     /// Returns to the state right after construction.
@@ -587,10 +661,8 @@ impl<T: Float> SlidingPid<T> {
     pub fn reset(&mut self) {
         self.integral = T::zero();
         self.rate = RateMemory::new();
-        self.last = SlidingModeOutput {
-            output: T::zero(),
-            surface: T::zero(),
-        };
+        self.last = rest(self.options.output_min, self.options.output_max);
+        self.fault_count = 0;
     }
 
     /// The integral-channel state `I`.

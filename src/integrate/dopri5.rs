@@ -500,7 +500,12 @@ impl<S: StateVector> Adaptive<S> for Dopri5<S> {
                 return Err(Error::MaxStepsReached { t, max_steps });
             }
             if 0.1 * h.abs() <= f64::EPSILON * t.abs() || h <= 0.0 || !h.is_finite() {
-                return Err(Error::StepSizeUnderflow { t, h });
+                // shrunk by non-finite stages: the model's fault, not stiffness
+                return Err(if non_finite_retries > 0 {
+                    Error::ModelNonFinite { t }
+                } else {
+                    Error::StepSizeUnderflow { t, h }
+                });
             }
             if t + 1.01 * h >= t_end {
                 h = t_end - t;
@@ -546,7 +551,9 @@ impl<S: StateVector> Adaptive<S> for Dopri5<S> {
                 // A NaN/inf stage: shrink hard and retry, a bounded number of times.
                 non_finite_retries += 1;
                 if non_finite_retries > 20 {
-                    return Err(Error::NonFiniteState { t });
+                    // the state at t is finite (checked when accepted): the model returned
+                    // NaN/∞ for every step tried from it
+                    return Err(Error::ModelNonFinite { t });
                 }
                 stats.rejected_steps += 1;
                 h *= o.fac_min;

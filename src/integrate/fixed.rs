@@ -56,6 +56,28 @@ pub trait FixedStep<S: StateVector> {
     #[track_caller]
     fn step<T: OdeSystem + ?Sized>(&mut self, sys: &T, t: f64, x: &mut S, h: f64);
 
+    /// After a [`step`](FixedStep::step): the estimate of |h·λ| for the fastest mode the step
+    /// saw, and the radius of the method's stability region along the real and imaginary
+    /// axes, or `None` if the method cannot tell (Euler). λ is estimated from the stage
+    /// derivatives as ‖f(g₃) − f(g₂)‖/‖g₃ − g₂‖ (Hairer & Wanner, *Solving ODEs II*, §IV.2,
+    /// stiffness detection). [`integrate`](FixedStep::integrate) refuses a run whose
+    /// estimate stays above the radius while the state grows (see
+    /// [`UNSTABLE_STEPS_LIMIT`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use kendali::integrate::{ClosureSystem, FixedStep, Rk4};
+    /// let sys = ClosureSystem::new(1, |_t, x: &[f64], dx: &mut [f64]| dx[0] = -10.0 * x[0]);
+    /// let mut rk4 = Rk4::new();
+    /// let mut x = [1.0];
+    /// rk4.step(&sys, 0.0, &mut x, 0.5);
+    /// let (h_lambda, radius) = rk4.stability_estimate().unwrap();
+    /// assert!((h_lambda - 5.0).abs() < 1e-12 && h_lambda > radius);
+    /// ```
+    fn stability_estimate(&self) -> Option<(f64, f64)> {
+        None
+    }
+
     /// Integrates from `x0` at `times[0]` through the grid `times`, one step per interval, and
     /// returns the state at every grid time (the first being `x0`).
     ///
@@ -64,7 +86,11 @@ pub trait FixedStep<S: StateVector> {
     /// - [`Error::InvalidParameter`] if `times` is not finite and non-decreasing;
     /// - [`Error::DimensionMismatch`] if `x0` does not have `sys.dimension()` entries;
     /// - [`Error::NonFinite`] if `x0` is not finite;
-    /// - [`Error::NonFiniteState`] with the time reached if the state becomes NaN or infinite.
+    /// - [`Error::NonFiniteState`] with the time reached if the state becomes NaN or infinite;
+    /// - [`Error::StepOutsideStability`] when, for [`UNSTABLE_STEPS_LIMIT`] steps in a row,
+    ///   the state grows while the step lies outside the method's stability region (by
+    ///   [`stability_estimate`](FixedStep::stability_estimate)): a growth caused by the step,
+    ///   whose result would be finite but wrong.
     ///
     /// # Examples
     /// ```
@@ -89,11 +115,19 @@ pub trait FixedStep<S: StateVector> {
         let mut solution = Solution::new();
         let mut x = x0.clone();
         solution.push(t0, &x);
+        let mut guard = StabilityGuard::default();
         for w in times.windows(2) {
+            let before = max_abs(x.as_slice());
             self.step(sys, w[0], &mut x, w[1] - w[0]);
             if x.as_slice().iter().any(|v| !v.is_finite()) {
                 return Err(Error::NonFiniteState { t: w[1] });
             }
+            guard.check(
+                self.stability_estimate(),
+                max_abs(x.as_slice()) > before,
+                w[0],
+                w[1] - w[0],
+            )?;
             solution.push(w[1], &x);
         }
         let steps = times.len() - 1;
@@ -103,6 +137,62 @@ pub trait FixedStep<S: StateVector> {
             ..IntegrationStats::default()
         };
         Ok(solution)
+    }
+}
+
+/// Consecutive steps outside the stability region, with the state growing, after which a
+/// fixed-step run is refused with [`Error::StepOutsideStability`].
+pub const UNSTABLE_STEPS_LIMIT: usize = 8;
+
+/// The largest |component| of a state.
+pub(crate) fn max_abs(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m, v| m.max(v.abs()))
+}
+
+/// Counts consecutive growing steps outside the stability region.
+#[derive(Default)]
+pub(crate) struct StabilityGuard {
+    count: usize,
+}
+
+impl StabilityGuard {
+    /// Updates the count after a step from `t` of size `h`; errors once it reaches the limit.
+    pub(crate) fn check(
+        &mut self,
+        estimate: Option<(f64, f64)>,
+        grew: bool,
+        t: f64,
+        h: f64,
+    ) -> Result<()> {
+        match estimate {
+            Some((h_lambda, radius)) if grew && h_lambda > radius => {
+                self.count += 1;
+                if self.count >= UNSTABLE_STEPS_LIMIT {
+                    return Err(Error::StepOutsideStability {
+                        t,
+                        h,
+                        h_lambda,
+                        h_max: 0.9 * h * radius / h_lambda,
+                    });
+                }
+            }
+            _ => self.count = 0,
+        }
+        Ok(())
+    }
+}
+
+/// ‖a − b‖₂ / ‖c − d‖₂ (0 when the numerator is 0); `d = None` stands for zeros.
+fn difference_ratio(a: &[f64], b: &[f64], c: &[f64], d: Option<&[f64]>) -> f64 {
+    let num: f64 = a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum();
+    let den: f64 = match d {
+        Some(d) => c.iter().zip(d).map(|(x, y)| (x - y) * (x - y)).sum(),
+        None => c.iter().map(|x| x * x).sum(),
+    };
+    if num == 0.0 {
+        0.0
+    } else {
+        (num / den).sqrt()
     }
 }
 
@@ -256,6 +346,12 @@ impl<S: StateVector> FixedStep<S> for Heun<S> {
             x[i] += half * (k1[i] + k2[i]);
         }
     }
+
+    fn stability_estimate(&self) -> Option<(f64, f64)> {
+        // g₂ − g₁ = h·k₁, so |h·λ| ≈ ‖k₂ − k₁‖/‖k₁‖; Heun's region reaches −2 on the real axis
+        let k1 = self.k1.as_slice();
+        Some((difference_ratio(self.k2.as_slice(), k1, k1, None), 2.0))
+    }
 }
 
 impl<S: StateVector> FixedStep<S> for Rk4<S> {
@@ -292,6 +388,13 @@ impl<S: StateVector> FixedStep<S> for Rk4<S> {
         for i in 0..n {
             x[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
+    }
+
+    fn stability_estimate(&self) -> Option<(f64, f64)> {
+        // g₃ − g₂ = h/2·(k₂ − k₁), so |h·λ| ≈ 2‖k₃ − k₂‖/‖k₂ − k₁‖; the RK4 region reaches
+        // −2.785 on the real axis and ±2.828i on the imaginary one
+        let (k1, k2, k3) = (self.k1.as_slice(), self.k2.as_slice(), self.k3.as_slice());
+        Some((2.0 * difference_ratio(k3, k2, k2, Some(k1)), 2.83))
     }
 }
 

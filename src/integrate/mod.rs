@@ -55,7 +55,8 @@ pub mod rodas4;
 
 pub use dopri5::{Dopri5, Dopri5Options};
 pub use events::{Direction, Event, EventAction, EventRecord};
-pub use fixed::{Euler, FixedStep, Heun, Rk4};
+pub(crate) use fixed::{max_abs, StabilityGuard};
+pub use fixed::{Euler, FixedStep, Heun, Rk4, UNSTABLE_STEPS_LIMIT};
 pub use rodas4::{Rodas4, Rodas4Options};
 
 /// A system of first-order ordinary differential equations x' = f(t, x).

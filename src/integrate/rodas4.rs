@@ -596,8 +596,12 @@ impl<S: StateVector> Adaptive<S> for Rodas4<S> {
                 // Singular W or a non-finite stage: halve the step, bounded number of times.
                 failures += 1;
                 if failures > 30 {
-                    return Err(if ok {
-                        Error::NonFiniteState { t }
+                    let model_fault =
+                        f0.iter().any(|v| !v.is_finite()) || self.w.iter().any(|v| !v.is_finite());
+                    return Err(if ok || model_fault {
+                        // the state at t is finite (checked when accepted): the model
+                        // returned NaN/∞ (derivative or Jacobian) for every step tried
+                        Error::ModelNonFinite { t }
                     } else {
                         Error::StepSizeUnderflow { t, h }
                     });

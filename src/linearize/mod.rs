@@ -64,7 +64,7 @@ pub mod dual;
 pub mod trim;
 
 pub use dual::{Dual, Scalar};
-pub use trim::{trim, TrimOptions, TrimPoint, TrimSpec};
+pub use trim::{trim, TrimOptions, TrimPoint, TrimSpec, MAX_TRIM_ITERATIONS};
 
 /// The most inputs an [`ModelOde`] (and the simulator) keeps on the stack.
 pub const MAX_INPUTS: usize = 16;

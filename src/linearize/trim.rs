@@ -66,6 +66,10 @@ pub struct TrimSpec {
     pub equations: Option<Vec<usize>>,
 }
 
+/// The largest [`TrimOptions::max_iterations`] [`trim`] accepts (a bound on its run time;
+/// Newton converges in a handful of iterations when it converges at all).
+pub const MAX_TRIM_ITERATIONS: usize = 10_000;
+
 /// Stopping rules of [`trim`].
 ///
 /// # Examples
@@ -77,7 +81,7 @@ pub struct TrimSpec {
 pub struct TrimOptions {
     /// Converged when max |f_i| over the chosen rows is ≤ this (model units). Default 1e-9.
     pub residual_tolerance: f64,
-    /// Iteration budget. Default 50.
+    /// Iteration budget, 1 to [`MAX_TRIM_ITERATIONS`]. Default 50.
     pub max_iterations: usize,
     /// Singular values below `singular_tolerance·σ_max` count as zero. Default 1e-12.
     pub singular_tolerance: f64,
@@ -147,6 +151,9 @@ fn check_indices(what: &'static str, idx: &[usize], len: usize) -> Result<()> {
 ///   [`Error::EmptyInput`] when nothing is free or no equation is chosen;
 /// - [`Error::Singular`] when the Jacobian of the chosen rows with respect to the free
 ///   variables is rank-deficient at an iterate;
+/// - [`Error::InvalidParameter`] for `max_iterations` outside 1..=[`MAX_TRIM_ITERATIONS`]
+///   or a tolerance that is not finite and positive;
+/// - [`Error::NonFinite`] when the residual or the Jacobian becomes non-finite at an iterate;
 /// - [`Error::NotConverged`] after `max_iterations`.
 ///
 /// # Examples
@@ -183,6 +190,13 @@ pub fn trim<M: NonlinearModel + ?Sized>(
     }
     if rows.is_empty() {
         return Err(Error::EmptyInput { what: "equations" });
+    }
+    if options.max_iterations == 0 || options.max_iterations > MAX_TRIM_ITERATIONS {
+        return Err(Error::InvalidParameter {
+            name: "max_iterations",
+            value: options.max_iterations as f64,
+            reason: "trim needs between 1 and MAX_TRIM_ITERATIONS (10000) Newton iterations",
+        });
     }
     for (name, v) in [
         ("residual_tolerance", options.residual_tolerance),
@@ -261,7 +275,21 @@ pub fn trim<M: NonlinearModel + ?Sized>(
                 jac[(row, j)] = fd[i].derivative();
             }
         }
-        let svd = jac.svd(true, true);
+        // nalgebra's SVD panics or loops on non-finite entries, and squares overflow for
+        // entries near 1e154: check, then scale J s = −r by the largest |J_ij|.
+        if let Some(index) = jac.iter().position(|v| !v.is_finite()) {
+            return Err(Error::NonFinite {
+                what: "trim Jacobian (chosen equations vs free variables, column-major)",
+                index,
+            });
+        }
+        let scale = jac.amax();
+        if !(scale > 0.0) {
+            return Err(Error::Singular {
+                what: "trim Jacobian (chosen equations vs free variables)",
+            });
+        }
+        let svd = (jac / scale).svd(true, true);
         let smax = svd.singular_values.max();
         let smin = svd.singular_values.min();
         if smax.is_nan() || smax <= 0.0 || smin <= options.singular_tolerance * smax {
@@ -269,9 +297,16 @@ pub fn trim<M: NonlinearModel + ?Sized>(
                 what: "trim Jacobian (chosen equations vs free variables)",
             });
         }
-        let step = svd.solve(&(-&r), 0.0).map_err(|_| Error::Singular {
-            what: "trim Jacobian (chosen equations vs free variables)",
-        })?;
+        let step = svd
+            .solve(&(-&r / scale), 0.0)
+            .map_err(|_| Error::Singular {
+                what: "trim Jacobian (chosen equations vs free variables)",
+            })?;
+        if !step.iter().all(|v| v.is_finite()) {
+            return Err(Error::Singular {
+                what: "trim Jacobian (the Newton step overflows)",
+            });
+        }
         let z0: Vec<f64> = (0..k).map(|j| get(&x, &u, j)).collect();
         let norm0 = r.norm();
         let mut alpha = 1.0;

@@ -162,6 +162,28 @@ fn check_grid(t: &[f64], ts: Option<f64>) -> Result<f64> {
     Ok(dt)
 }
 
+/// Checks a computed response for overflow: an unstable model (or a long grid) can drive
+/// the samples past the range of f64 although every input was finite.
+fn finished(r: TimeResponse) -> Result<TimeResponse> {
+    let p = r.y.nrows().max(1);
+    if let Some(i) = r.y.as_slice().iter().position(|v| !v.is_finite()) {
+        return Err(Error::SignalOverflow {
+            what: "the response",
+            t: r.t[i / p],
+        });
+    }
+    if let Some(x) = &r.x {
+        let n = x.nrows().max(1);
+        if let Some(i) = x.as_slice().iter().position(|v| !v.is_finite()) {
+            return Err(Error::SignalOverflow {
+                what: "the state trajectory",
+                t: r.t[i / n],
+            });
+        }
+    }
+    Ok(r)
+}
+
 /// # Time responses
 impl StateSpace {
     /// The unit-step response from input `input`, zero initial state, on the uniform grid `t`.
@@ -169,7 +191,9 @@ impl StateSpace {
     /// # Errors
     /// [`Error::IndexOutOfRange`] for a bad input; [`Error::EmptyInput`], [`Error::NonFinite`]
     /// or [`Error::InvalidParameter`] for a grid that is empty, non-finite, non-uniform or (for
-    /// a discrete model) not spaced by the sample time.
+    /// a discrete model) not spaced by the sample time; [`Error::SignalOverflow`] with the
+    /// first time at which the response (or a stored state) exceeds the range of f64 (an
+    /// unstable model on a long grid).
     ///
     /// # Examples
     /// ```
@@ -210,7 +234,7 @@ impl StateSpace {
             t.len(),
             opts.store_states,
         );
-        Ok(TimeResponse {
+        finished(TimeResponse {
             t: t.to_vec(),
             y,
             x,
@@ -248,7 +272,7 @@ impl StateSpace {
                 }
             }
         }
-        Ok(TimeResponse {
+        finished(TimeResponse {
             t: t.to_vec(),
             y,
             x: None,
@@ -266,7 +290,7 @@ impl StateSpace {
         let (ad, _) = self.discrete_matrices(dt)?;
         let mut y = DMatrix::zeros(self.outputs(), t.len());
         simulate::free_into(&ad, self.c(), x0, t.len(), y.as_mut_slice());
-        Ok(TimeResponse {
+        finished(TimeResponse {
             t: t.to_vec(),
             y,
             x: None,
@@ -363,7 +387,7 @@ impl StateSpace {
             t.len(),
             opts.store_states,
         );
-        Ok(TimeResponse {
+        finished(TimeResponse {
             t: t.to_vec(),
             y,
             x,

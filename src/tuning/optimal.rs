@@ -227,7 +227,8 @@ impl Problem<'_> {
     fn criterion(&self, g: &ParallelGains<f64>) -> Result<Option<f64>> {
         let tf = self.filter(g);
         let h = self.h;
-        let mut sim = DelaySimulator::new(self.plant.rational(), self.plant.delay(), h)?;
+        let mut sim =
+            DelaySimulator::new(self.plant.rational(), self.plant.delay(), h, self.steps)?;
         let (r, d) = match self.options.excitation {
             Excitation::SetPoint => (1.0, 0.0),
             Excitation::LoadDisturbance => (0.0, 1.0),
@@ -337,6 +338,14 @@ pub(crate) fn max_on_log_grid(
     best.max(f1).max(f2)
 }
 
+/// The most simulation steps one criterion evaluation may take, ⌈horizon/h⌉ + 1 (checked
+/// before simulating; the default h = τ/200 over 40·τ takes 8 001).
+pub const MAX_CRITERION_STEPS: usize = 10_000_000;
+
+/// The most simulation steps [`optimal_pid`] may take in total,
+/// `max_evaluations × (⌈horizon/h⌉ + 1)` (a bound on its run time; the defaults take 1.2·10⁷).
+pub const MAX_OPTIMAL_WORK: usize = 1_000_000_000;
+
 fn problem<'a>(
     plant: &'a DelayedTransferFunction,
     options: &OptimalOptions,
@@ -353,11 +362,23 @@ fn problem<'a>(
     let tau = if tau > 0.0 { tau } else { 1.0 };
     let h = options.sample_time.unwrap_or(tau / 200.0);
     let horizon = options.horizon.unwrap_or(40.0 * tau);
+    let steps = (horizon / h).ceil() + 1.0;
+    if !(steps <= MAX_CRITERION_STEPS as f64) {
+        return Err(Error::TooLarge {
+            what: "simulation steps of one criterion evaluation (horizon / sample_time + 1)",
+            requested: if steps < usize::MAX as f64 {
+                steps as usize
+            } else {
+                usize::MAX
+            },
+            limit: MAX_CRITERION_STEPS,
+        });
+    }
     let (lo, hi) = frequency_span(plant)?;
     Ok(Problem {
         plant,
         h,
-        steps: (horizon / h).ceil() as usize + 1,
+        steps: steps as usize,
         options: *options,
         w_lo: lo * 1e-2,
         w_hi: hi * 1e2,
@@ -402,7 +423,9 @@ pub fn evaluate_design(
 /// [module documentation](self).
 ///
 /// # Errors
-/// [`Error::InvalidParameter`] for invalid options; [`Error::MethodNotApplicable`] for
+/// [`Error::InvalidParameter`] for invalid options; [`Error::TooLarge`] when one evaluation
+/// would simulate more than [`MAX_CRITERION_STEPS`] steps or the whole search more than
+/// [`MAX_OPTIMAL_WORK`] (checked before any simulation); [`Error::MethodNotApplicable`] for
 /// `ControllerType::P`, or when the plant has no phase crossover (no starting point from Ku)
 /// or no feasible start is found; errors of the pole computation.
 ///
@@ -419,6 +442,16 @@ pub fn optimal_pid(
         });
     }
     let mut p = problem(plant, options)?;
+    // the search's budget, plus up to 30 evaluations for a feasible start and one for Ms
+    let evaluations = options.max_evaluations.max(12).saturating_add(31);
+    let work = evaluations.checked_mul(p.steps);
+    if work.is_none_or(|w| w > MAX_OPTIMAL_WORK) {
+        return Err(Error::TooLarge {
+            what: "simulation steps of optimal_pid (max_evaluations x steps per evaluation)",
+            requested: work.unwrap_or(usize::MAX),
+            limit: MAX_OPTIMAL_WORK,
+        });
+    }
     let pid = options.controller == ControllerType::Pid;
     let ult = ultimate_from_model(plant)?;
     let (ku, tu) = (ult.ultimate_gain, ult.ultimate_period);

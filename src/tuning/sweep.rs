@@ -47,6 +47,10 @@ use crate::control::ParallelGains;
 use crate::tuning::optimal::max_on_log_grid;
 use crate::{Error, Result, StepInfo, StepInfoOptions, TransferFunction};
 
+/// The most decades the Ms search extends above its grid, while the loop gain at the top of
+/// the grid is still above 10⁻³ (a bound on that loop).
+pub const MS_EXTRA_DECADES: usize = 30;
+
 /// Largest plant order the sweep handles.
 pub const MAX_PLANT_STATES: usize = 6;
 const MAX_N: usize = MAX_PLANT_STATES + 2;
@@ -108,7 +112,8 @@ pub struct DesignMetrics {
     pub step: Result<StepInfo>,
     /// `∫|1 − y|dt` over the grid (`+∞` when the response diverges).
     pub iae: f64,
-    /// Maximum sensitivity (NaN when `ms_points = 0`).
+    /// Maximum sensitivity, ≥ 1 (NaN when `ms_points = 0`): the grid maximum, extended above
+    /// the grid by up to [`MS_EXTRA_DECADES`] decades while the loop gain there is not small.
     pub ms: f64,
 }
 
@@ -394,7 +399,23 @@ impl DesignSweep {
         let lo = self.omega[kbest.saturating_sub(1)];
         let hi = self.omega[(kbest + 1).min(self.omega.len() - 1)];
         let refined = max_on_log_grid(|w| s_of(w, self.plant.freq_response(w)), lo, hi, 3, 25);
-        best.max(refined)
+        let mut best = best.max(refined);
+        // The peak can lie above the grid (large gains push the crossover up): extend by
+        // decades while the loop gain at the top is not yet small, at most MS_EXTRA_DECADES.
+        let mut top = self.omega[self.omega.len() - 1];
+        for _ in 0..MS_EXTRA_DECADES {
+            let l = (c_of(top) * self.plant.freq_response(top)).norm();
+            if !(l > 1e-3) || !top.is_finite() {
+                break;
+            }
+            let next = top * 10.0;
+            let v = max_on_log_grid(|w| s_of(w, self.plant.freq_response(w)), top, next, 10, 25);
+            best = best.max(v);
+            top = next;
+        }
+        // |S(jω)| → 1 as ω → ∞ (the plant is strictly proper), so the supremum is at least 1
+        // even when every grid point is below it.
+        best.max(1.0)
     }
 
     /// Metrics of every design, in order, on the calling thread (one reused buffer).

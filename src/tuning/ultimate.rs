@@ -165,6 +165,15 @@ pub fn ultimate_from_model(plant: &DelayedTransferFunction) -> Result<UltimatePa
     })
 }
 
+/// The most samples [`relay_experiment`] simulates (and stores, 8 bytes each),
+/// ⌈duration/h⌉ + 1, checked before allocating; the defaults (h = τ/4000 over 80·τ) take
+/// 320 001.
+pub const MAX_RELAY_SAMPLES: usize = 20_000_000;
+
+/// The shortest oscillation period, in samples, that [`relay_experiment`] accepts as the
+/// plant's: shorter is the relay chattering at the sample rate.
+pub const MIN_RELAY_PERIOD_SAMPLES: f64 = 20.0;
+
 /// Options of [`relay_experiment`].
 ///
 /// # Examples
@@ -226,8 +235,10 @@ pub struct RelayExperiment {
 ///
 /// # Errors
 /// [`Error::InvalidParameter`] for a non-positive or non-finite amplitude, step or duration,
-/// a negative hysteresis or `periods = 0`; [`Error::MethodNotApplicable`] when no sustained
-/// oscillation of at least `periods + 1` cycles appears in the second half of the record.
+/// a negative hysteresis or `periods = 0`; [`Error::TooLarge`] for more than
+/// [`MAX_RELAY_SAMPLES`] samples; [`Error::MethodNotApplicable`] when no sustained
+/// oscillation of at least `periods + 1` cycles appears in the second half of the record, or
+/// its period is under [`MIN_RELAY_PERIOD_SAMPLES`] samples (sample-rate chattering).
 ///
 /// # Examples
 /// ```
@@ -285,8 +296,20 @@ pub fn relay_experiment(
             });
         }
     }
-    let n = (duration / h).ceil() as usize + 1;
-    let mut sim = DelaySimulator::new(plant.rational(), plant.delay(), h)?;
+    let steps = (duration / h).ceil() + 1.0;
+    if !(steps <= MAX_RELAY_SAMPLES as f64) {
+        return Err(Error::TooLarge {
+            what: "samples of the relay experiment (duration / sample_time + 1)",
+            requested: if steps < usize::MAX as f64 {
+                steps as usize
+            } else {
+                usize::MAX
+            },
+            limit: MAX_RELAY_SAMPLES,
+        });
+    }
+    let n = steps as usize;
+    let mut sim = DelaySimulator::new(plant.rational(), plant.delay(), h, n)?;
     let mut y = Vec::with_capacity(n);
     let mut u = d;
     let mut yk = sim.step(u);
@@ -329,6 +352,14 @@ pub fn relay_experiment(
     }
     let last = &ups[ups.len() - need..];
     let period = (last[need - 1] - last[0]) / options.periods as f64;
+    if !(period >= MIN_RELAY_PERIOD_SAMPLES * h) {
+        // A relay that switches every sample or two is chattering at the sample rate, the
+        // sampled loop's own limit cycle, not the plant's phase crossover.
+        return Err(Error::MethodNotApplicable {
+            method: "relay experiment",
+            reason: "the oscillation is the relay chattering at the sample rate (period under 20 samples): the plant's phase does not reach -180 degrees (no dead time and order below 3), or reduce sample_time",
+        });
+    }
     let from = n / 2 + (last[0] / h).floor() as usize;
     let to = (n / 2 + (last[need - 1] / h).ceil() as usize).min(n - 1);
     let (lo, hi) = y[from..=to]
