@@ -118,8 +118,12 @@ fn check_record(
             found: (y.len(), 1),
         });
     }
-    if t.len() < min_len {
+    if t.is_empty() {
         return Err(Error::EmptyInput { what });
+    }
+    if t.len() < min_len {
+        // not empty, too short: a different fix (record longer), a different error
+        return Err(Error::RecordTooShort { reason: what });
     }
     crate::error::check_finite("time vector", t)?;
     crate::error::check_finite("response", y)?;
@@ -167,7 +171,7 @@ impl StepInfo {
     ///
     /// # Errors
     /// [`Error::DimensionMismatch`] if `t` and `y` differ in length; [`Error::EmptyInput`] for
-    /// fewer than two samples; [`Error::NonFinite`]; [`Error::NonIncreasingTime`]; [`Error::InvalidParameter`] for bands
+    /// no samples, [`Error::RecordTooShort`] for one; [`Error::NonFinite`]; [`Error::NonIncreasingTime`]; [`Error::InvalidParameter`] for bands
     /// outside (0, 1) or a zero step (y_f = y₀); [`Error::NoSteadyState`] when no `y_final`
     /// is given and the record is still moving at its end. A record that ends outside the
     /// settling band of a given `y_final` is not an error: `settling_time` is `None`.
@@ -594,7 +598,8 @@ impl IntegralCriteria {
     ///
     /// # Errors
     /// [`Error::DimensionMismatch`] if `t` and `e` differ in length, [`Error::EmptyInput`] for
-    /// fewer than two samples, [`Error::NonFinite`], [`Error::NonIncreasingTime`] unless `t`
+    /// no samples, [`Error::RecordTooShort`] for one, [`Error::SignalOverflow`] when a
+    /// criterion exceeds the range of f64 (e.g. e = 1e200: e² overflows), [`Error::NonFinite`], [`Error::NonIncreasingTime`] unless `t`
     /// increases strictly.
     ///
     /// ```
@@ -614,9 +619,14 @@ impl IntegralCriteria {
                 found: (e.len(), 1),
             });
         }
-        if t.len() < 2 {
+        if t.is_empty() {
             return Err(Error::EmptyInput {
-                what: "error signal (needs at least 2 samples)",
+                what: "error signal",
+            });
+        }
+        if t.len() < 2 {
+            return Err(Error::RecordTooShort {
+                reason: "an integral needs at least 2 samples of the error signal",
             });
         }
         crate::error::check_finite("time vector", t)?;
@@ -637,6 +647,13 @@ impl IntegralCriteria {
             c.ise += h * (a * a + b * b);
             c.itae += h * (ta * a.abs() + tb * b.abs());
             c.itse += h * (ta * a * a + tb * b * b);
+            if !c.itse.is_finite() || !c.ise.is_finite() || !c.itae.is_finite() {
+                // finite inputs whose integral exceeds f64 (e² or t·e² overflow first)
+                return Err(Error::SignalOverflow {
+                    what: "an integral criterion (ISE, ITAE or ITSE)",
+                    t: t[k],
+                });
+            }
         }
         Ok(c)
     }

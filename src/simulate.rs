@@ -733,6 +733,29 @@ fn check_sizes(m: usize, p: usize, o: &SimulationOptions<'_>) -> Result<()> {
     Ok(())
 }
 
+/// A non-finite state inside an interval: blame an input disturbance that is not finite
+/// there (sampled at both ends and the middle) rather than the model or the step.
+fn blame_disturbance(e: Error, d: &[Signal<'_>], m: usize, t0: f64, t1: f64) -> Error {
+    if !matches!(
+        e,
+        Error::NonFiniteState { .. } | Error::ModelNonFinite { .. }
+    ) {
+        return e;
+    }
+    for i in 0..m.min(d.len()) {
+        if [t0, 0.5 * (t0 + t1), t1]
+            .iter()
+            .any(|&t| !d[i].value(t).is_finite())
+        {
+            return Error::NonFinite {
+                what: "input disturbance signal value (index = input channel)",
+                index: i,
+            };
+        }
+    }
+    e
+}
+
 /// Errors if a signal function returned a non-finite value at this sample (a set point, an
 /// output disturbance, or an input disturbance seen through `uy`), or the output is not finite.
 fn check_signal_values(r: &[f64], y: &[f64], uy: &[f64]) -> Result<()> {
@@ -898,7 +921,7 @@ where
             Some(d) => {
                 let res = d.advance(&held, t, &mut x, t_next);
                 add_stats(&mut out.stats, d.stats());
-                res?;
+                res.map_err(|e| blame_disturbance(e, &options.input_disturbance, m, t, t_next))?;
             }
             None => {
                 let h = ts / substeps as f64;
@@ -906,7 +929,13 @@ where
                     let before = max_abs(x.as_slice());
                     rk4.step(&held, t + j as f64 * h, &mut x, h);
                     if x.as_slice().iter().any(|v| !v.is_finite()) {
-                        return Err(Error::NonFiniteState { t: t_next });
+                        return Err(blame_disturbance(
+                            Error::NonFiniteState { t: t_next },
+                            &options.input_disturbance,
+                            m,
+                            t,
+                            t_next,
+                        ));
                     }
                     guard.check(
                         FixedStep::<S>::stability_estimate(&rk4),

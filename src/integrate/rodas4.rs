@@ -482,13 +482,19 @@ impl<S: StateVector> Adaptive<S> for Rodas4<S> {
         let mut h_old = h;
         let mut err_old: f64 = 1.0;
         let mut failures = 0usize;
+        let mut non_finite_failures = 0usize;
 
         loop {
             if stats.steps() >= max_steps {
                 return Err(Error::MaxStepsReached { t, max_steps });
             }
             if 0.1 * h.abs() <= f64::EPSILON * t.abs() || h <= 0.0 || !h.is_finite() {
-                return Err(Error::StepSizeUnderflow { t, h });
+                // shrunk by non-finite stages from a finite state: the model's fault
+                return Err(if non_finite_failures > 0 {
+                    Error::ModelNonFinite { t }
+                } else {
+                    Error::StepSizeUnderflow { t, h }
+                });
             }
             let mut last = false;
             if t + 1.01 * h >= t_end {
@@ -595,6 +601,10 @@ impl<S: StateVector> Adaptive<S> for Rodas4<S> {
             if !err.is_finite() {
                 // Singular W or a non-finite stage: halve the step, bounded number of times.
                 failures += 1;
+                if ok || f0.iter().any(|v| !v.is_finite()) || self.w.iter().any(|v| !v.is_finite())
+                {
+                    non_finite_failures += 1;
+                }
                 if failures > 30 {
                     let model_fault =
                         f0.iter().any(|v| !v.is_finite()) || self.w.iter().any(|v| !v.is_finite());
@@ -612,6 +622,7 @@ impl<S: StateVector> Adaptive<S> for Rodas4<S> {
                 continue;
             }
             failures = 0;
+            non_finite_failures = 0;
             let mut fac = (err.powf(0.25) / SAFETY).clamp(FAC_MIN_INV, FAC_MAX);
             if err <= 1.0 {
                 if !first {

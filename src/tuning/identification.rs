@@ -36,7 +36,8 @@
 //! estimate `y₀` as a parameter even when the record starts at the step.
 //!
 //! # Errors (when a method does not apply)
-//! - fewer than [`MIN_SAMPLES`] samples: [`Error::MethodNotApplicable`]; noise above 10 % of
+//! - no samples: [`Error::EmptyInput`]; fewer than [`MIN_SAMPLES`]: [`Error::RecordTooShort`]
+//!   (as the fits); noise above 10 % of
 //!   the step (estimated from the median absolute second difference):
 //!   [`Error::MethodNotApplicable`] (the fits have no such limit);
 //! - no steady state (the trend over the last 20 % of the record exceeds five standard
@@ -209,8 +210,8 @@ impl<'a> StepTest<'a> {
     /// applied at `t[0]`.
     ///
     /// # Errors
-    /// [`Error::DimensionMismatch`] for lengths that differ; [`Error::MethodNotApplicable`]
-    /// for fewer than [`MIN_SAMPLES`] samples; [`Error::NonFinite`];
+    /// [`Error::DimensionMismatch`] for lengths that differ; [`Error::EmptyInput`] for no
+    /// samples, [`Error::RecordTooShort`] for fewer than [`MIN_SAMPLES`]; [`Error::NonFinite`];
     /// [`Error::InvalidParameter`] for a zero step or times that do not increase.
     ///
     /// # Examples
@@ -236,9 +237,14 @@ impl<'a> StepTest<'a> {
             });
         }
         if t.len() < MIN_SAMPLES {
-            return Err(Error::MethodNotApplicable {
-                method: "step-response identification",
-                reason: "too few samples: record at least 10, better several hundred",
+            return Err(if t.is_empty() {
+                Error::EmptyInput {
+                    what: "step-test record",
+                }
+            } else {
+                Error::RecordTooShort {
+                    reason: "fewer than 10 samples: record at least 10, better several hundred",
+                }
             });
         }
         crate::error::check_finite("time vector", t)?;
@@ -346,9 +352,14 @@ impl<'a> StepTest<'a> {
         crate::error::check_finite("input", u)?;
         let n = u.len();
         if n < MIN_SAMPLES {
-            return Err(Error::MethodNotApplicable {
-                method: "step-response identification",
-                reason: "too few samples: record at least 10, better several hundred",
+            return Err(if n == 0 {
+                Error::EmptyInput {
+                    what: "step-test record",
+                }
+            } else {
+                Error::RecordTooShort {
+                    reason: "fewer than 10 samples: record at least 10, better several hundred",
+                }
             });
         }
         let u0 = u[0];
