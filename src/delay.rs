@@ -226,7 +226,8 @@ impl DelayedTransferFunction {
     /// delay (see [`pade`]).
     ///
     /// # Errors
-    /// As [`pade`] and [`TransferFunction::try_mul`].
+    /// As [`pade`] and [`TransferFunction::try_mul`]; [`Error::NonFinite`] when a coefficient
+    /// of the product overflows.
     ///
     /// # Examples
     /// ```
@@ -237,7 +238,21 @@ impl DelayedTransferFunction {
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn pade_approximation(&self, order: usize) -> Result<TransferFunction> {
-        self.tf.try_mul(&pade(self.delay, order)?)
+        let r = self.tf.try_mul(&pade(self.delay, order)?)?;
+        // the product of finite coefficients can overflow (a gain near f64::MAX)
+        for (what, c) in [
+            (
+                "Pade approximation numerator (the product overflows)",
+                r.num().coeffs(),
+            ),
+            (
+                "Pade approximation denominator (the product overflows)",
+                r.den().coeffs(),
+            ),
+        ] {
+            crate::error::check_finite(what, c)?;
+        }
+        Ok(r)
     }
 }
 
@@ -248,7 +263,8 @@ impl DelayedTransferFunction {
     ///
     /// # Errors
     /// [`Error::EmptyInput`], [`Error::NonFinite`], [`Error::InvalidParameter`] for a grid that
-    /// is not uniform and increasing; [`Error::Improper`] for an improper `G`.
+    /// is not uniform and increasing; [`Error::Improper`] for an improper `G`;
+    /// [`Error::SignalOverflow`] when the response exceeds the range of f64.
     ///
     /// # Examples
     /// ```
@@ -270,7 +286,8 @@ impl DelayedTransferFunction {
     ///
     /// # Errors
     /// As [`DelayedTransferFunction::step_response`]; [`Error::DimensionMismatch`] when `u`
-    /// and `t` differ in length.
+    /// and `t` differ in length; [`Error::SignalOverflow`] when the response exceeds the
+    /// range of f64 (an unstable `G` over a long grid).
     ///
     /// # Examples
     /// ```
@@ -291,7 +308,14 @@ impl DelayedTransferFunction {
         let h = uniform_step(t)?;
         crate::error::check_finite("input", u)?;
         let mut sim = DelaySimulator::new(&self.tf, self.delay, h, t.len())?;
-        Ok(u.iter().map(|&uk| sim.step(uk)).collect())
+        let y: Vec<f64> = u.iter().map(|&uk| sim.step(uk)).collect();
+        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
+            return Err(Error::SignalOverflow {
+                what: "the delayed response",
+                t: t[k],
+            });
+        }
+        Ok(y)
     }
 }
 
@@ -318,7 +342,8 @@ impl DelayedTransferFunction {
     /// [`Error::Improper`] for an improper G; the grid errors of
     /// [`DelayedTransferFunction::step_response`]; [`Error::TooLarge`] when the horizon needs
     /// more than [`MAX_FEEDBACK_STEPS`] internal steps; [`Error::NonFiniteState`] if the loop
-    /// diverges past the f64 range.
+    /// diverges past the f64 range; [`Error::InvalidParameter`] for a dead time so small that
+    /// the internal step τ/M underflows.
     ///
     /// # Examples
     /// ```
@@ -363,6 +388,14 @@ impl DelayedTransferFunction {
         }
         let m = per_tau as usize;
         let h = tau / m as f64;
+        if !h.is_normal() {
+            // τ/M underflows (τ = 5e-324): the internal grid would have a zero step
+            return Err(Error::InvalidParameter {
+                name: "delay",
+                value: tau,
+                reason: "the dead time is too small for the internal step (tau/M underflows): use a zero delay or rescale the time unit",
+            });
+        }
         let total = steps as usize;
         let ss = self.tf.to_state_space()?;
         let n = ss.states();

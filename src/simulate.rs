@@ -7,7 +7,7 @@
 //! y_k   = h(x_k, u_{k−1} + d_in(t_k)) + d_out(t_k)          plant output (u_{−1} = 0)
 //! ym_k  = y_k + n_k                                         measurement, n_k ~ N(0, σ²) seeded
 //! v_k   = controller.update(r(t_k), ym_k, Ts)                the controller's command
-//! u_k   = clamp(v_k, u_min, u_max), then |u_k − u_{k−1}| ≤ rate·Ts    actuator
+//! u_k   = clamp(v_k limited to |u_k − u_{k−1}| ≤ rate·Ts, u_min, u_max)   actuator
 //! x(t)  on [t_k, t_{k+1}]:  x' = f(x, u_k + d_in(t))         integrated by RK4 or Dopri5
 //! ```
 //! The actuator holds u_k over the interval (ZOH); input disturbances d_in(t) are evaluated
@@ -898,11 +898,14 @@ where
                     index: i,
                 });
             }
-            let mut ui = v[i].clamp(act.min, act.max);
+            // rate first, range last: the range always holds, also from u₋₁ = 0 outside it
+            // (for a previous value inside the range the order does not matter)
+            let mut ui = v[i];
             if act.rate.is_finite() {
                 let du = act.rate * ts;
                 ui = ui.clamp(held.u[i] - du, held.u[i] + du);
             }
+            let ui = ui.clamp(act.min, act.max);
             held.u[i] = ui;
             out.u[i].push(ui);
         }

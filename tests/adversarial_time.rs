@@ -1611,6 +1611,24 @@ fn tuning_cases(c: &mut Corpus) {
             Ok(y)
         },
     );
+    c.add(
+        "sweep Kd/Tf overflows (was 2^31 squarings)",
+        Class::Err("SignalOverflow"),
+        || {
+            let s = DesignSweep::new(&lag(), SweepOptions::default())?;
+            let d = PidDesign {
+                gains: ParallelGains {
+                    kp: 1.0,
+                    ki: 1.0,
+                    kd: f64::MAX,
+                },
+                filter_time_constant: 1e-3,
+            };
+            let mut y = vec![0.0; s.time().len()];
+            s.step_response_into(&d, &mut y)?;
+            Ok(y)
+        },
+    );
     for kp in [1e-6, 1.0, 1e4, 1e8, 1e12] {
         c.add(
             format!("sweep Ms >= 1 at kp {kp:e}"),

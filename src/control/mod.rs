@@ -162,7 +162,7 @@ pub(crate) fn clamp<T: Float>(v: T, min: T, max: T) -> T {
     }
 }
 
-/// Validates output limits `min ≤ max`, neither NaN.
+/// Validates output limits `min ≤ max`, neither NaN, `min < +∞` and `max > −∞`.
 pub(crate) fn check_limits<T: Float>(min: T, max: T) -> crate::Result<()> {
     if min.is_nan() {
         return Err(crate::Error::InvalidParameter {
@@ -176,6 +176,14 @@ pub(crate) fn check_limits<T: Float>(min: T, max: T) -> crate::Result<()> {
             name: "output_max",
             value: to_f64(max),
             reason: "must be >= output_min and not NaN (use +infinity for no upper limit)",
+        });
+    }
+    // [−∞, −∞] or [+∞, +∞] would leave no finite output at all
+    if min == T::infinity() || max == T::neg_infinity() {
+        return Err(crate::Error::InvalidParameter {
+            name: if min == T::infinity() { "output_min" } else { "output_max" },
+            value: to_f64(if min == T::infinity() { min } else { max }),
+            reason: "the limits must leave a finite output: output_min < +infinity and output_max > -infinity",
         });
     }
     Ok(())

@@ -89,7 +89,10 @@ fn checked(t: Tuning) -> Result<Tuning> {
         && t.ti > 0.0
         && (t.ti.is_finite() || t.controller == ControllerType::P)
         && t.td.is_finite()
-        && t.td >= 0.0;
+        && t.td >= 0.0
+        // the parallel gains too: Ki = Kp/Ti overflows for Ti = 5e-324
+        && (t.controller == ControllerType::P || (t.kp / t.ti).is_finite())
+        && (t.kp * t.td).is_finite();
     if ok {
         Ok(t)
     } else {

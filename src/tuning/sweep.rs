@@ -239,7 +239,8 @@ impl DesignSweep {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for non-finite gains or `Kd ≠ 0` with `Tf ≤ 0`;
-    /// [`Error::DimensionMismatch`] for a wrong `y` length.
+    /// [`Error::DimensionMismatch`] for a wrong `y` length; [`Error::SignalOverflow`] when the
+    /// closed-loop matrix overflows (gains near the f64 range).
     ///
     /// # Examples
     /// ```
@@ -309,7 +310,13 @@ impl DesignSweep {
         m[n][nn] = h;
         m[n + 1][n + 1] = -tinv * h;
         m[n + 1][nn] = if g.kd != 0.0 { tinv * h } else { 0.0 };
-        let e = expm(&m, nn + 1);
+        let Some(e) = expm(&m, nn + 1) else {
+            return Err(Error::SignalOverflow {
+                what:
+                    "the closed-loop matrix exp([[A, B], [0, 0]]·h) (gains times plant times step)",
+                t: 0.0,
+            });
+        };
         macro_rules! run {
             ($($k:literal)*) => {
                 match nn {
@@ -456,12 +463,17 @@ type Mat = [[f64; MAX_N + 1]; MAX_N + 1];
 
 /// exp(M) of the leading `k × k` block by scaling and squaring with a degree-12 Taylor
 /// polynomial (Horner), after scaling to ‖M‖₁ ≤ 1/4.
-fn expm(m: &Mat, k: usize) -> Mat {
+/// `None` when the 1-norm is not finite (the scaling would schedule 2³¹ squarings).
+fn expm(m: &Mat, k: usize) -> Option<Mat> {
     let norm = (0..k)
         .map(|j| (0..k).map(|i| m[i][j].abs()).sum::<f64>())
         .fold(0.0, f64::max);
+    if !norm.is_finite() {
+        return None;
+    }
     let mut s = 0;
     if norm > 0.25 {
+        // at most log2(f64::MAX/0.25) ≈ 1026 squarings
         s = (norm / 0.25).log2().ceil() as i32;
     }
     let scale = 0.5f64.powi(s);
@@ -488,7 +500,7 @@ fn expm(m: &Mat, k: usize) -> Mat {
     for _ in 0..s {
         e = mul(&e, &e, k);
     }
-    e
+    Some(e)
 }
 
 fn mul(a: &Mat, b: &Mat, k: usize) -> Mat {
@@ -734,7 +746,7 @@ mod tests {
                 m[i][j] = vals[i][j] * 0.7;
             }
         }
-        let e = expm(&m, 3);
+        let e = expm(&m, 3).unwrap();
         let d = nalgebra::DMatrix::from_fn(3, 3, |i, j| vals[i][j] * 0.7).exp();
         for i in 0..3 {
             for j in 0..3 {
