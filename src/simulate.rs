@@ -437,7 +437,7 @@ impl SimulationOptions<'_> {
         // and an `as usize` would saturate, and N + 1 overflow.
         let intervals = (self.duration / ts).round();
         let limit = self.max_samples.min(usize::MAX - 1);
-        if !(intervals + 1.0 <= limit as f64) {
+        if intervals.is_nan() || intervals + 1.0 > limit as f64 {
             return Err(Error::TooLarge {
                 what: "samples of the simulation (round(duration / sample_time) + 1)",
                 requested: if intervals < usize::MAX as f64 {
@@ -742,10 +742,10 @@ fn blame_disturbance(e: Error, d: &[Signal<'_>], m: usize, t0: f64, t1: f64) -> 
     ) {
         return e;
     }
-    for i in 0..m.min(d.len()) {
+    for (i, signal) in d.iter().enumerate().take(m) {
         if [t0, 0.5 * (t0 + t1), t1]
             .iter()
-            .any(|&t| !d[i].value(t).is_finite())
+            .any(|&t| !signal.value(t).is_finite())
         {
             return Error::NonFinite {
                 what: "input disturbance signal value (index = input channel)",

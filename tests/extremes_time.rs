@@ -4,6 +4,9 @@
 //! result), and a bounded "fuzz" of the controllers (random gains, limits and measurement
 //! sequences with NaN/∞: the output is always finite and inside the limits).
 
+// `for r in [a, b] { if let Ok(r) = r { .. } }` reads as "each result that is Ok".
+#![allow(clippy::manual_flatten)]
+
 use kendali::control::{
     AntiWindup, DerivativeFilter, Discretization, ParallelGains, Pid, PidOptions, SlidingMode,
     SlidingModeOptions, SlidingPid, SlidingPidOptions, StateFeedback, StateFeedbackOptions,

@@ -284,7 +284,7 @@ pub fn trim<M: NonlinearModel + ?Sized>(
             });
         }
         let scale = jac.amax();
-        if !(scale > 0.0) {
+        if scale.is_nan() || scale <= 0.0 {
             return Err(Error::Singular {
                 what: "trim Jacobian (chosen equations vs free variables)",
             });

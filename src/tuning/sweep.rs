@@ -412,7 +412,7 @@ impl DesignSweep {
         let mut top = self.omega[self.omega.len() - 1];
         for _ in 0..MS_EXTRA_DECADES {
             let l = (c_of(top) * self.plant.freq_response(top)).norm();
-            if !(l > 1e-3) || !top.is_finite() {
+            if l.is_nan() || l <= 1e-3 || !top.is_finite() {
                 break;
             }
             let next = top * 10.0;
