@@ -259,7 +259,7 @@ fn typed_errors_when_methods_do_not_apply() {
     // Too few samples.
     assert!(matches!(
         StepTest::new(&t[..5], &y[..5], 1.0),
-        Err(Error::MethodNotApplicable { .. })
+        Err(Error::RecordTooShort { .. })
     ));
     // Too noisy: deterministic pseudo-noise of 20 % of the step.
     let mut s: u64 = 7;

@@ -1,6 +1,6 @@
 //! Monte-Carlo accuracy of the least-squares step-test fits (`kendali::tuning::fit`) on
-//! synthetic FOPDT and SOPDT records with white Gaussian noise, a random baseline and a
-//! random step time. The records are built from the closed-form step responses (not from
+//! synthetic FOPDT, SOPDT (two real lags) and underdamped second-order (ζ, ωn) records with
+//! white Gaussian noise, a random baseline and a random step time. The records are built from the closed-form step responses (not from
 //! the crate's simulation), with a seeded generator written here (xorshift64* and
 //! Box–Muller), so the numbers do not depend on another crate.
 //!
@@ -10,6 +10,7 @@
 //! `cargo test --release --test identification_monte_carlo -- --ignored --nocapture`.
 
 use kendali::tuning::{FitOptions, StepTest};
+use std::fmt::Write as _;
 
 /// xorshift64* (Vigna 2016) with Box–Muller normals.
 struct Rng(u64);
@@ -44,37 +45,56 @@ impl Rng {
 enum Plant {
     Fopdt,
     Sopdt,
+    /// `K·ωn²·e^(−Ls)/(s² + 2ζωn·s + ωn²)`, `ζ ∈ [0.2, 0.9]`.
+    SecondOrder,
 }
 
-/// One synthetic record and its truth.
+impl Plant {
+    /// Column names of the fitted parameters, in the order `estimate` returns them.
+    fn columns(self) -> &'static [&'static str] {
+        match self {
+            Plant::Fopdt => &["K", "L", "T"],
+            Plant::Sopdt => &["K", "θ", "τ1", "τ2", "θ + τ2"],
+            Plant::SecondOrder => &["K", "L", "ωn", "ζ"],
+        }
+    }
+}
+
+/// One synthetic record and its truth (parameters in the order of `Plant::columns`).
 struct Record {
     t: Vec<f64>,
     y: Vec<f64>,
     step_time: f64,
     du: f64,
-    k: f64,
-    l: f64,
-    tau1: f64,
-    tau2: f64,
+    sigma: f64,
+    truth: Vec<f64>,
 }
 
 fn record(rng: &mut Rng, plant: Plant, noise_percent: f64) -> Record {
     let sign = if rng.uniform() < 0.5 { -1.0 } else { 1.0 };
     let k = sign * rng.range(0.5, 5.0);
     let l = rng.range(0.2, 2.0);
-    let (tau1, tau2) = match plant {
+    // (a, b): FOPDT (T, −), SOPDT (τ1, τ2), second order (ωn, ζ).
+    let (a, b) = match plant {
         Plant::Fopdt => (rng.range(0.5, 5.0), 0.0),
         Plant::Sopdt => {
             let t1 = rng.range(1.0, 5.0);
             (t1, t1 * rng.range(0.1, 0.7))
         }
+        Plant::SecondOrder => (rng.range(0.5, 3.0), rng.range(0.2, 0.9)),
     };
     let base = rng.range(-10.0, 10.0);
     let du = rng.range(0.5, 2.0) * if rng.uniform() < 0.5 { -1.0 } else { 1.0 };
     let step_time = rng.range(1.0, 10.0);
-    let lag = tau1 + tau2;
+    // Time scale of the dynamics and the record length after the dead time.
+    let (lag, settle) = match plant {
+        Plant::Fopdt => (a, 10.0 * a),
+        Plant::Sopdt => (a + b, 10.0 * (a + b)),
+        // 1 % settling of the envelope is 4.6/(ζωn); twice that.
+        Plant::SecondOrder => (1.0 / a, 10.0 / (a * b)),
+    };
     let h = (l + lag) / 200.0;
-    let t_end = step_time + l + 10.0 * lag;
+    let t_end = step_time + l + settle;
     let n = (t_end / h) as usize + 1;
     let sigma = noise_percent / 100.0 * (k * du).abs();
     let t: Vec<f64> = (0..n).map(|i| i as f64 * h).collect();
@@ -86,31 +106,104 @@ fn record(rng: &mut Rng, plant: Plant, noise_percent: f64) -> Record {
                 0.0
             } else {
                 match plant {
-                    Plant::Fopdt => 1.0 - (-s / tau1).exp(),
-                    Plant::Sopdt => {
-                        1.0 - (tau1 * (-s / tau1).exp() - tau2 * (-s / tau2).exp()) / (tau1 - tau2)
+                    Plant::Fopdt => 1.0 - (-s / a).exp(),
+                    Plant::Sopdt => 1.0 - (a * (-s / a).exp() - b * (-s / b).exp()) / (a - b),
+                    Plant::SecondOrder => {
+                        // Underdamped step response (Ogata, Modern Control Engineering, §5-3).
+                        let wd = a * (1.0 - b * b).sqrt();
+                        1.0 - (-b * a * s).exp()
+                            * ((wd * s).cos() + b / (1.0 - b * b).sqrt() * (wd * s).sin())
                     }
                 }
             };
             base + k * du * unit + sigma * rng.gauss()
         })
         .collect();
+    let truth = match plant {
+        Plant::Fopdt => vec![k, l, a],
+        Plant::Sopdt => vec![k, l, a, b, l + b],
+        Plant::SecondOrder => vec![k, l, a, b],
+    };
     Record {
         t,
         y,
         step_time,
         du,
-        k,
-        l,
-        tau1,
-        tau2,
+        sigma,
+        truth,
     }
 }
 
-/// Relative errors |p̂/p − 1| in % per parameter, plus refusals, for one noise level.
+/// A fit: residual RMS, the parameters (order of `Plant::columns`) and their standard
+/// errors (NaN where the fit gives none, e.g. for the derived `θ + τ2`).
+type Estimate = (f64, Vec<f64>, Vec<f64>);
+
+fn estimate(plant: Plant, test: &StepTest<'_>) -> kendali::Result<Estimate> {
+    let opts = FitOptions::default();
+    let se = |v: Option<Vec<f64>>, n: usize| v.unwrap_or_else(|| vec![f64::NAN; n]);
+    Ok(match plant {
+        Plant::Fopdt => {
+            let f = test.fit_fopdt(&opts)?;
+            let m = f.model;
+            let s = f
+                .std_errors
+                .map(|s| vec![s.gain, s.dead_time, s.time_constant]);
+            (
+                f.residual_rms,
+                vec![m.gain, m.dead_time, m.time_constant],
+                se(s, 3),
+            )
+        }
+        Plant::Sopdt => {
+            let f = test.fit_sopdt(&opts)?;
+            let m = f.model;
+            let s = f.std_errors.map(|s| {
+                vec![
+                    s.gain,
+                    s.dead_time,
+                    s.time_constant,
+                    s.second_time_constant,
+                    f64::NAN,
+                ]
+            });
+            (
+                f.residual_rms,
+                vec![
+                    m.gain,
+                    m.dead_time,
+                    m.time_constant,
+                    m.second_time_constant,
+                    m.dead_time + m.second_time_constant,
+                ],
+                se(s, 5),
+            )
+        }
+        Plant::SecondOrder => {
+            let f = test.fit_second_order(&opts)?;
+            let m = f.model;
+            let s = f
+                .std_errors
+                .map(|s| vec![s.gain, s.dead_time, s.natural_frequency, s.damping_ratio]);
+            (
+                f.residual_rms,
+                vec![m.gain, m.dead_time, m.natural_frequency, m.damping_ratio],
+                se(s, 4),
+            )
+        }
+    })
+}
+
+/// Per noise level: relative errors |p̂/p − 1| in % per parameter, the same errors over
+/// the fit's own standard error (|p̂ − p|/se: about |N(0, 1)| — median 0.67, 95th
+/// percentile 1.96 — when the fit reaches the information limit and its standard errors are
+/// right), the share of records whose own 95 % interval (1.96·se) is wider than 5 % of the
+/// parameter, and the graphical gain.
 struct Level {
     noise: f64,
-    errors: Vec<Vec<f64>>, // [K, L, τ1, τ2, L + τ2, graphical K]
+    errors: Vec<Vec<f64>>,
+    z: Vec<Vec<f64>>,
+    wide: Vec<usize>,
+    k_means: Vec<f64>,
     refused: usize,
     failed: usize,
     /// The largest residual RMS over the noise σ: near 1 when every fit reached the least-
@@ -131,11 +224,15 @@ fn percentile(v: &[f64], p: f64) -> f64 {
 
 fn run(plant: Plant, records: usize, seed: u64) -> Vec<Level> {
     let mut rng = Rng::new(seed);
+    let cols = plant.columns().len();
     let mut levels = Vec::new();
     for noise in [0.5, 1.0, 2.0, 3.0, 5.0] {
         let mut lv = Level {
             noise,
-            errors: vec![Vec::new(); 6],
+            errors: vec![Vec::new(); cols],
+            z: vec![Vec::new(); cols],
+            wide: vec![0; cols],
+            k_means: Vec::new(),
             refused: 0,
             failed: 0,
             max_rms_ratio: 0.0,
@@ -154,37 +251,28 @@ fn run(plant: Plant, records: usize, seed: u64) -> Vec<Level> {
             // The gain every graphical method uses: (y_f − y₀)/Δu from the baseline and
             // tail means.
             let k_graph = (ss.final_value - test.initial_value()) / r.du;
-            lv.errors[5].push(100.0 * (k_graph / r.k - 1.0).abs());
-            let opts = FitOptions::default();
-            let est = match plant {
-                Plant::Fopdt => test.fit_fopdt(&opts).map(|f| {
-                    (
-                        f.residual_rms,
-                        (f.model.gain, f.model.dead_time, f.model.time_constant, 0.0),
-                    )
-                }),
-                Plant::Sopdt => test.fit_sopdt(&opts).map(|f| {
-                    (
-                        f.residual_rms,
-                        (
-                            f.model.gain,
-                            f.model.dead_time,
-                            f.model.time_constant,
-                            f.model.second_time_constant,
-                        ),
-                    )
-                }),
-            };
-            match est {
-                Ok((rms, (k, l, t1, t2))) => {
-                    let sigma = noise / 100.0 * (r.k * r.du).abs();
-                    lv.max_rms_ratio = lv.max_rms_ratio.max(rms / sigma);
-                    lv.errors[0].push(100.0 * (k / r.k - 1.0).abs());
-                    lv.errors[1].push(100.0 * (l / r.l - 1.0).abs());
-                    lv.errors[2].push(100.0 * (t1 / r.tau1 - 1.0).abs());
-                    if r.tau2 > 0.0 {
-                        lv.errors[3].push(100.0 * (t2 / r.tau2 - 1.0).abs());
-                        lv.errors[4].push(100.0 * ((l + t2) / (r.l + r.tau2) - 1.0).abs());
+            lv.k_means.push(100.0 * (k_graph / r.truth[0] - 1.0).abs());
+            match estimate(plant, &test) {
+                Ok((rms, est, se)) => {
+                    lv.max_rms_ratio = lv.max_rms_ratio.max(rms / r.sigma);
+                    if rms / r.sigma > 1.12 {
+                        eprintln!(
+                            "{plant:?} {noise} %: RMS/σ = {:.3}, truth {:?} (step at {}, Δu {}), fit {est:?}",
+                            rms / r.sigma,
+                            r.truth,
+                            r.step_time,
+                            r.du
+                        );
+                    }
+                    for i in 0..cols {
+                        let (p, p_hat) = (r.truth[i], est[i]);
+                        lv.errors[i].push(100.0 * (p_hat / p - 1.0).abs());
+                        if se[i].is_finite() {
+                            lv.z[i].push((p_hat - p).abs() / se[i]);
+                            if 1.96 * se[i] > 0.05 * p.abs() {
+                                lv.wide[i] += 1;
+                            }
+                        }
                     }
                 }
                 Err(e) => {
@@ -199,45 +287,72 @@ fn run(plant: Plant, records: usize, seed: u64) -> Vec<Level> {
 }
 
 fn table(plant: Plant, levels: &[Level]) -> String {
-    let mut s = format!(
-        "{plant:?}: relative errors in %, median / 95th percentile\n\
-         | noise % | K | L | {} |{} K from means | refused | failed | max RMS/σ |\n|---|---|---|---|{}---|---|---|---|\n",
-        match plant {
-            Plant::Fopdt => "T",
-            Plant::Sopdt => "τ1",
-        },
-        match plant {
-            Plant::Fopdt => "",
-            Plant::Sopdt => " τ2 | L + τ2 |",
-        },
-        match plant {
-            Plant::Fopdt => "",
-            Plant::Sopdt => "---|---|",
-        }
-    );
+    let names = plant.columns();
+    let mut s = format!("{plant:?}: relative errors in %, median / 95th percentile\n| noise % |");
+    for n in names {
+        let _ = write!(s, " {n} |");
+    }
+    s += " K from means | refused | failed | max RMS/σ |\n|---|";
+    s += &"---|".repeat(names.len() + 4);
+    s += "\n";
     for lv in levels {
-        s += &format!("| {} |", lv.noise);
-        let cols = match plant {
-            Plant::Fopdt => 3,
-            Plant::Sopdt => 5,
-        };
-        for e in lv.errors[..cols].iter().chain(&lv.errors[5..]) {
-            s += &format!(" {:.2} / {:.2} |", percentile(e, 50.0), percentile(e, 95.0));
+        let _ = write!(s, "| {} |", lv.noise);
+        for e in lv.errors.iter().chain(std::iter::once(&lv.k_means)) {
+            let _ = write!(
+                s,
+                " {:.2} / {:.2} |",
+                percentile(e, 50.0),
+                percentile(e, 95.0)
+            );
         }
-        s += &format!(
-            " {} | {} | {:.3} |\n",
+        let _ = writeln!(
+            s,
+            " {} | {} | {:.3} |",
             lv.refused, lv.failed, lv.max_rms_ratio
         );
+    }
+    let _ = write!(
+        s,
+        "\n{plant:?}: |error| / (the fit's standard error), median / 95th percentile \
+         (|N(0,1)|: 0.67 / 1.96), and the % of records whose own 95 % interval exceeds 5 %\n| noise % |"
+    );
+    let with_se: Vec<usize> = (0..names.len())
+        .filter(|&i| levels.iter().any(|lv| !lv.z[i].is_empty()))
+        .collect();
+    for &i in &with_se {
+        let _ = write!(s, " {} |", names[i]);
+    }
+    s += "\n|---|";
+    s += &"---|".repeat(with_se.len());
+    s += "\n";
+    for lv in levels {
+        let _ = write!(s, "| {} |", lv.noise);
+        for &i in &with_se {
+            let n = lv.z[i].len().max(1);
+            let _ = write!(
+                s,
+                " {:.2} / {:.2}, {:.0} % |",
+                percentile(&lv.z[i], 50.0),
+                percentile(&lv.z[i], 95.0),
+                100.0 * lv.wide[i] as f64 / n as f64
+            );
+        }
+        s += "\n";
     }
     s
 }
 
 /// The bounds. FOPDT: the issue's (at ≤ 2 % noise, 95th percentile of K ≤ 1 %, of L and T
 /// ≤ 5 %). SOPDT: K ≤ 1 % and τ1 ≤ 5 % likewise, but θ and τ2 trade off against each other
-/// (a small lag looks like dead time), and on these records their spread is the information
-/// the record holds, not an optimiser failure: every fit's residual RMS is within a few % of
-/// the noise σ (the truth scores the same). Their bounds are the measured spread with margin.
+/// (a small lag looks like dead time): on these records their spread is the information the
+/// record holds, not an optimiser failure — every fit's residual RMS is within a few % of the
+/// noise σ (the truth scores the same) and the errors over the fit's standard errors are
+/// distributed as |N(0, 1)| (95th percentile near 1.96), so no unbiased estimator could do
+/// better on the same records. Their bounds are the measured spread with margin. Second
+/// order: K ≤ 1 %, L, ωn and ζ ≤ 5 %. Everywhere: the standard errors are honest (95th
+/// percentile of |error|/se below 2.6).
 fn check(plant: Plant, levels: &[Level]) {
+    let names = plant.columns();
     for lv in levels {
         assert_eq!(
             lv.refused, 0,
@@ -251,26 +366,30 @@ fn check(plant: Plant, levels: &[Level]) {
             lv.noise,
             lv.max_rms_ratio
         );
-        if lv.noise <= 2.0 {
-            let p95 = |i: usize| percentile(&lv.errors[i], 95.0);
-            let (l_max, t2_max) = match plant {
-                Plant::Fopdt => (5.0, f64::INFINITY),
-                Plant::Sopdt => (20.0, 30.0),
-            };
-            assert!(p95(0) <= 1.0, "{plant:?} {} %: K p95 {}", lv.noise, p95(0));
-            assert!(
-                p95(1) <= l_max,
-                "{plant:?} {} %: L p95 {}",
-                lv.noise,
-                p95(1)
-            );
-            assert!(p95(2) <= 5.0, "{plant:?} {} %: T p95 {}", lv.noise, p95(2));
-            if let Plant::Sopdt = plant {
+        for (i, z) in lv.z.iter().enumerate() {
+            if z.len() >= 100 {
+                let p95 = percentile(z, 95.0);
                 assert!(
-                    p95(3) <= t2_max,
-                    "{plant:?} {} %: τ2 p95 {}",
+                    p95 < 2.6,
+                    "{plant:?} {} %: {} errors are {p95} standard errors at the 95th percentile",
                     lv.noise,
-                    p95(3)
+                    names[i]
+                );
+            }
+        }
+        if lv.noise <= 2.0 {
+            let bounds: &[f64] = match plant {
+                Plant::Fopdt => &[1.0, 5.0, 5.0],
+                Plant::Sopdt => &[1.0, 20.0, 5.0, 30.0, 8.0],
+                Plant::SecondOrder => &[1.0, 5.0, 5.0, 5.0],
+            };
+            for (i, &b) in bounds.iter().enumerate() {
+                let p95 = percentile(&lv.errors[i], 95.0);
+                assert!(
+                    p95 <= b,
+                    "{plant:?} {} %: {} p95 {p95} > {b}",
+                    lv.noise,
+                    names[i]
                 );
             }
         }
@@ -279,7 +398,11 @@ fn check(plant: Plant, levels: &[Level]) {
 
 #[test]
 fn monte_carlo_small() {
-    for (plant, seed) in [(Plant::Fopdt, 11), (Plant::Sopdt, 12)] {
+    for (plant, seed) in [
+        (Plant::Fopdt, 11),
+        (Plant::Sopdt, 12),
+        (Plant::SecondOrder, 13),
+    ] {
         let levels = run(plant, 20, seed);
         println!("{}", table(plant, &levels));
         check(plant, &levels);
@@ -289,7 +412,15 @@ fn monte_carlo_small() {
 #[test]
 #[ignore = "200 records per noise level; run with --release --ignored --nocapture"]
 fn monte_carlo_full() {
-    for (plant, seed) in [(Plant::Fopdt, 1), (Plant::Sopdt, 2)] {
+    for (plant, seed) in [
+        (Plant::Fopdt, 1),
+        (Plant::Sopdt, 2),
+        (Plant::SecondOrder, 3),
+    ] {
+        // `KENDALI_MC_PLANT=SecondOrder` runs one plant only.
+        if std::env::var("KENDALI_MC_PLANT").is_ok_and(|p| p != format!("{plant:?}")) {
+            continue;
+        }
         let levels = run(plant, 200, seed);
         println!("{}", table(plant, &levels));
         check(plant, &levels);

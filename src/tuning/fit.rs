@@ -70,13 +70,17 @@
 //! `tests/identification_monte_carlo.rs` (`monte_carlo_full`, `#[ignore]`d; a seeded
 //! 20-record version runs in the normal suite) draws 200 records per noise level. FOPDT:
 //! `|K| ∈ [0.5, 5]` (sign random), `L ∈ [0.2, 2]`, `T ∈ [0.5, 5]`; SOPDT: `τ1 ∈ [1, 5]`,
-//! `τ2/τ1 ∈ [0.1, 0.7]`, `θ ∈ [0.2, 2]`; a random baseline in `[−10, 10]`, step
+//! `τ2/τ1 ∈ [0.1, 0.7]`, `θ ∈ [0.2, 2]`; second order: `ωn ∈ [0.5, 3]` rad/s,
+//! `ζ ∈ [0.2, 0.9]`, `L ∈ [0.2, 2]`; a random baseline in `[−10, 10]`, step
 //! `|Δu| ∈ [0.5, 2]` at a random step time `t_s ∈ [1, 10]` (given to the fit), the record to
-//! `t_s + L + 10·(T or τ1 + τ2)` sampled at `h = (L + T)/200` (or `(θ + τ1 + τ2)/200`),
-//! white Gaussian noise of σ = the given % of the output step `|K·Δu|`. The fits are
-//! [`StepTest::fit_fopdt`](crate::tuning::StepTest::fit_fopdt) and
-//! [`StepTest::fit_sopdt`](crate::tuning::StepTest::fit_sopdt) with default options. Relative
-//! errors `|p̂/p − 1|` in %, median / 95th percentile (measured, seeds 1 and 2):
+//! `t_s + L + 10·(T or τ1 + τ2)` (second order: `t_s + L + 10/(ζωn)`) sampled at
+//! `h = (L + T)/200` (or `(θ + τ1 + τ2)/200`, `(L + 1/ωn)/200`), white Gaussian noise of
+//! σ = the given % of the output step `|K·Δu|`. The fits are
+//! [`StepTest::fit_fopdt`](crate::tuning::StepTest::fit_fopdt),
+//! [`StepTest::fit_sopdt`](crate::tuning::StepTest::fit_sopdt) and
+//! [`StepTest::fit_second_order`](crate::tuning::StepTest::fit_second_order) with default
+//! options. Relative errors `|p̂/p − 1|` in %, median / 95th percentile (measured, seeds 1, 2
+//! and 3):
 //!
 //! | FOPDT noise % | K | L | T | K from means | refused / failed | max RMS/σ |
 //! |---|---|---|---|---|---|---|
@@ -94,18 +98,45 @@
 //! | 3 | 0.14 / 0.49 | 3.70 / 16.48 | 1.67 / 7.65 | 7.21 / 27.86 | 1.78 / 8.22 | 0.29 / 0.84 | 0 / 0 | 1.047 |
 //! | 5 | 0.25 / 0.81 | 4.57 / 30.81 | 2.45 / 16.30 | 10.60 / 40.56 | 2.83 / 14.08 | 0.53 / 1.27 | 0 / 0 | 1.068 |
 //!
+//! | second order noise % | K | L | ωn | ζ | K from means | refused / failed | max RMS/σ |
+//! |---|---|---|---|---|---|---|---|
+//! | 0.5 | 0.02 / 0.06 | 0.08 / 0.48 | 0.07 / 0.39 | 0.09 / 0.34 | 0.03 / 0.12 | 0 / 0 | 1.048 |
+//! | 1 | 0.03 / 0.10 | 0.16 / 0.84 | 0.15 / 0.80 | 0.17 / 0.55 | 0.09 / 0.24 | 0 / 0 | 1.041 |
+//! | 2 | 0.07 / 0.21 | 0.28 / 1.77 | 0.24 / 1.46 | 0.30 / 1.17 | 0.17 / 0.47 | 0 / 0 | 1.052 |
+//! | 3 | 0.10 / 0.30 | 0.40 / 1.95 | 0.35 / 2.17 | 0.41 / 1.89 | 0.25 / 0.75 | 0 / 0 | 1.049 |
+//! | 5 | 0.21 / 0.58 | 0.78 / 3.03 | 0.61 / 3.04 | 0.88 / 3.19 | 0.41 / 1.23 | 0 / 0 | 1.040 |
+//!
 //! "K from means" is the gain the graphical methods use, `(y_f − y₀)/Δu` with `y₀` the mean
 //! of the baseline and `y_f` of the last 5 % (the issue measured a 5.9 % worst case at 1 %
-//! noise with `y₀ = y[0]`). //! "Refused" counts records the settled test of
+//! noise with `y₀ = y[0]`). "Refused" counts records the settled test of
 //! [`StepTest::steady_state`](crate::tuning::StepTest::steady_state) called still moving (all
 //! are settled); "max RMS/σ" is the largest residual RMS over the noise σ — near 1, as the
-//! truth itself scores, so every fit reached the least-squares minimum and the spread is the
-//! information in the record, not the optimiser. For the FOPDT that is close to the
-//! Cramér–Rao bound of the dead time alone, `se(L) ≈ (σ/|K·Δu|)·√(2·T·h)` (5 % of `L = 0.2`
-//! at `T = 5`, 2 % noise). For the SOPDT the dead time and the small lag trade off (a lag
-//! `τ2` delays the response much as dead time does): `θ + τ2` is determined about as well
-//! as an FOPDT's `L`, `θ` and `τ2` separately are not — the issue's 5 % bound on dead time
-//! holds for the FOPDT at ≤ 2 % noise, for the SOPDT only `K` and `τ1` meet it.
+//! truth itself scores, so every fit reached the least-squares minimum.
+//!
+//! **The spread is the information in the record, not the optimiser.** The same run divides
+//! each error by the fit's own standard error ([`ModelFit::std_errors`]). For an efficient
+//! estimator with honest standard errors that ratio is `|N(0, 1)|`: median 0.67, 95th
+//! percentile 1.96. Measured (median / 95th percentile of `|p̂ − p|/se`, and the share of
+//! records whose own 95 % interval `1.96·se` is wider than 5 % of the parameter):
+//!
+//! | noise % | FOPDT L | SOPDT K | SOPDT θ | SOPDT τ1 | SOPDT τ2 | 2nd-order ζ |
+//! |---|---|---|---|---|---|---|
+//! | 0.5 | 0.70 / 1.89, 0 % | 0.70 / 2.12, 0 % | 0.69 / 1.88, 5 % | 0.53 / 1.99, 0 % | 0.65 / 2.04, 12 % | 0.71 / 1.94, 0 % |
+//! | 1 | 0.66 / 1.80, 1 % | 0.70 / 1.99, 0 % | 0.76 / 1.99, 24 % | 0.66 / 1.81, 4 % | 0.65 / 1.76, 100 % | 0.71 / 1.89, 0 % |
+//! | 2 | 0.72 / 2.04, 12 % | 0.63 / 1.87, 0 % | 0.59 / 1.90, 62 % | 0.57 / 1.80, 32 % | 0.63 / 1.77, 100 % | 0.64 / 1.88, 0 % |
+//! | 3 | 0.70 / 1.87, 24 % | 0.67 / 2.13, 0 % | 0.71 / 2.12, 83 % | 0.62 / 1.79, 51 % | 0.63 / 1.85, 100 % | 0.61 / 1.85, 0 % |
+//! | 5 | 0.58 / 1.81, 42 % | 0.70 / 2.05, 0 % | 0.53 / 2.08, 99 % | 0.45 / 1.87, 80 % | 0.48 / 1.84, 100 % | 0.71 / 1.76, 6 % |
+//!
+//! Every column is `|N(0, 1)|` to within sampling error, so the fits reach the Cramér–Rao
+//! limit of these records and their standard errors can be trusted. For the SOPDT the dead
+//! time and the small lag trade off (a lag `τ2` delays the response much as dead time does):
+//! at 2 % noise 62 % of the records carry too little information to pin `θ` to 5 % at 95 %
+//! confidence, and none can pin `τ2`, so no unbiased method can meet a 5 % bound on them; their
+//! sum `θ + τ2` is determined about as well as an FOPDT's `L`. With white noise the bound
+//! scales as `σ/√N` over a record of fixed length, so a denser log (or a longer,
+//! repeated test) is what buys SOPDT accuracy, not a different fit. The
+//! FOPDT and the second-order model (`K`, `L`, `ωn`, `ζ`) meet 1 % on the gain and 5 % on
+//! the rest at ≤ 2 % noise; the SOPDT meets them for `K` and `τ1`.
 //!
 //! # Examples
 //! ```

@@ -36,7 +36,7 @@
 //! estimate `y₀` as a parameter even when the record starts at the step.
 //!
 //! # Errors (when a method does not apply)
-//! - fewer than [`MIN_SAMPLES`] samples: [`Error::MethodNotApplicable`]; noise above 10 % of
+//! - fewer than [`MIN_SAMPLES`] samples: [`Error::RecordTooShort`]; noise above 10 % of
 //!   the step (estimated from the median absolute second difference):
 //!   [`Error::MethodNotApplicable`] (the fits have no such limit);
 //! - no steady state (the trend over the last 20 % of the record exceeds five standard
@@ -209,9 +209,10 @@ impl<'a> StepTest<'a> {
     /// applied at `t[0]`.
     ///
     /// # Errors
-    /// [`Error::DimensionMismatch`] for lengths that differ; [`Error::MethodNotApplicable`]
+    /// [`Error::DimensionMismatch`] for lengths that differ; [`Error::RecordTooShort`]
     /// for fewer than [`MIN_SAMPLES`] samples; [`Error::NonFinite`];
-    /// [`Error::InvalidParameter`] for a zero step or times that do not increase.
+    /// [`Error::InvalidParameter`] for a zero step; [`Error::NonIncreasingTime`] for times
+    /// that do not increase.
     ///
     /// # Examples
     /// ```
@@ -236,9 +237,8 @@ impl<'a> StepTest<'a> {
             });
         }
         if t.len() < MIN_SAMPLES {
-            return Err(Error::MethodNotApplicable {
-                method: "step-response identification",
-                reason: "too few samples: record at least 10, better several hundred",
+            return Err(Error::RecordTooShort {
+                reason: "fewer than 10 samples: record at least 10, better several hundred",
             });
         }
         crate::error::check_finite("time vector", t)?;
@@ -346,9 +346,8 @@ impl<'a> StepTest<'a> {
         crate::error::check_finite("input", u)?;
         let n = u.len();
         if n < MIN_SAMPLES {
-            return Err(Error::MethodNotApplicable {
-                method: "step-response identification",
-                reason: "too few samples: record at least 10, better several hundred",
+            return Err(Error::RecordTooShort {
+                reason: "fewer than 10 samples: record at least 10, better several hundred",
             });
         }
         let u0 = u[0];
@@ -975,6 +974,59 @@ impl StepTest<'_> {
         .collect()
     }
 
+    /// A second-order start `[K, L, ωn, ζ, y₀]` read off an overshooting record, or `None`
+    /// when the (smoothed) response does not overshoot its final value and come back below
+    /// it. The response of `ωn²/(s² + 2ζωn·s + ωn²)` crosses its final value at times
+    /// spaced exactly `π/ωd` apart and peaks `π/ωd` after the dead time, with overshoot
+    /// `Mp = exp(−ζπ/√(1 − ζ²))` (Ogata, *Modern Control Engineering*, 5th ed., §5-3), so the
+    /// first upward and downward crossings give `ωd`, the peak gives `L` and `Mp` gives `ζ`.
+    /// Without such a start a lightly damped record (ζ ≈ 0.2) can leave the least-squares
+    /// fit in a local minimum a period away in dead time.
+    fn oscillation_start(&self, gain: f64) -> Option<Vec<f64>> {
+        let y_final = self.steady_state().ok()?.final_value;
+        let step = y_final - self.y_initial;
+        let n = self.t.len();
+        let first = self.first.min(n);
+        if !(step.abs() > 0.0) || n - first < 3 * MIN_SAMPLES {
+            return None;
+        }
+        // Moving average over 1 % of the record after the step (at least 1 sample each side),
+        // normalised so that the baseline is 0 and the final value 1.
+        let w = ((n - first) / 200).max(1);
+        let mut acc = 0.0;
+        let mut r = Vec::with_capacity(n - first);
+        for k in first..n {
+            acc += self.y[k];
+            if k >= first + 2 * w + 1 {
+                acc -= self.y[k - 2 * w - 1];
+            }
+            if k >= first + 2 * w {
+                r.push(((acc / (2 * w + 1) as f64) - self.y_initial) / step);
+            }
+        }
+        let at = |i: usize| self.t[first + w + i];
+        let up = r.iter().position(|&v| v > 1.0)?;
+        let (peak, &r_peak) = r[up..]
+            .iter()
+            .enumerate()
+            .take_while(|&(_, &v)| v > 1.0)
+            .max_by(|a, b| a.1.total_cmp(b.1))?;
+        let peak = up + peak;
+        let down = peak + r[peak..].iter().position(|&v| v < 1.0)?;
+        let half_period = at(down) - at(up);
+        let overshoot = r_peak - 1.0;
+        if !(half_period > 0.0) || !(overshoot > 0.0 && overshoot < 1.0) {
+            return None;
+        }
+        let ln = overshoot.ln();
+        let zeta = (-ln / (core::f64::consts::PI.powi(2) + ln * ln).sqrt()).clamp(0.01, 0.99);
+        let wd = core::f64::consts::PI / half_period;
+        let wn = wd / (1.0 - zeta * zeta).sqrt();
+        let dead = (at(peak) - self.step_time - half_period).max(0.0);
+        let start = vec![gain, dead, wn, zeta, self.y_initial];
+        start.iter().all(|v| v.is_finite()).then_some(start)
+    }
+
     /// FOPDT `K·e^(−Ls)/(Ts + 1)` fitted to the whole record.
     ///
     /// # Errors
@@ -1065,6 +1117,17 @@ impl StepTest<'_> {
         options: &FitOptions,
     ) -> Result<ModelFit<SecondOrderParameters>> {
         let first = self.fit_fopdt(options)?;
+        let mut starts = fit::second_order_starts_from(&first);
+        if let Some(p) = self.oscillation_start(first.model.gain) {
+            // The dead time read off the peak is only as good as the smoothing: also a
+            // quarter period either side.
+            let quarter = 0.5 * core::f64::consts::PI / p[2];
+            for dl in [0.0, -quarter, quarter] {
+                let mut q = p.clone();
+                q[1] = (q[1] + dl).max(0.0);
+                starts.push(q);
+            }
+        }
         let (th, q) = fit::fit_step(
             self.t,
             self.y,
@@ -1072,7 +1135,7 @@ impl StepTest<'_> {
             self.input_step,
             fit::Kind::SecondOrder,
             options,
-            &fit::second_order_starts_from(&first),
+            &starts,
         )?;
         Ok(fit::second_order_from(&th, &q))
     }
