@@ -70,7 +70,8 @@ struct Record {
     truth: Vec<f64>,
 }
 
-fn record(rng: &mut Rng, plant: Plant, noise_percent: f64) -> Record {
+/// `per_lag` samples per `L + lag` (200 in the tables).
+fn record(rng: &mut Rng, plant: Plant, noise_percent: f64, per_lag: f64) -> Record {
     let sign = if rng.uniform() < 0.5 { -1.0 } else { 1.0 };
     let k = sign * rng.range(0.5, 5.0);
     let l = rng.range(0.2, 2.0);
@@ -93,7 +94,7 @@ fn record(rng: &mut Rng, plant: Plant, noise_percent: f64) -> Record {
         // 1 % settling of the envelope is 4.6/(ζωn); twice that.
         Plant::SecondOrder => (1.0 / a, 10.0 / (a * b)),
     };
-    let h = (l + lag) / 200.0;
+    let h = (l + lag) / per_lag;
     let t_end = step_time + l + settle;
     let n = (t_end / h) as usize + 1;
     let sigma = noise_percent / 100.0 * (k * du).abs();
@@ -223,10 +224,14 @@ fn percentile(v: &[f64], p: f64) -> f64 {
 }
 
 fn run(plant: Plant, records: usize, seed: u64) -> Vec<Level> {
+    run_with(plant, records, seed, &[0.5, 1.0, 2.0, 3.0, 5.0], 200.0)
+}
+
+fn run_with(plant: Plant, records: usize, seed: u64, noises: &[f64], per_lag: f64) -> Vec<Level> {
     let mut rng = Rng::new(seed);
     let cols = plant.columns().len();
     let mut levels = Vec::new();
-    for noise in [0.5, 1.0, 2.0, 3.0, 5.0] {
+    for &noise in noises {
         let mut lv = Level {
             noise,
             errors: vec![Vec::new(); cols],
@@ -238,7 +243,7 @@ fn run(plant: Plant, records: usize, seed: u64) -> Vec<Level> {
             max_rms_ratio: 0.0,
         };
         for _ in 0..records {
-            let r = record(&mut rng, plant, noise);
+            let r = record(&mut rng, plant, noise, per_lag);
             let test = StepTest::new(&r.t, &r.y, r.du)
                 .unwrap()
                 .with_step_time(r.step_time)
@@ -424,5 +429,28 @@ fn monte_carlo_full() {
         let levels = run(plant, 200, seed);
         println!("{}", table(plant, &levels));
         check(plant, &levels);
+    }
+}
+
+/// The SOPDT's θ and τ2 are limited by the information in the record, not by the fit: the
+/// same SOPDT population logged ten times as densely (2 000 samples per `θ + τ1 + τ2`, the
+/// same noise σ per sample) has errors about √10 ≈ 3.2 times smaller, as the Cramér–Rao
+/// bound's `σ/√N` scaling predicts. Measured (seed 4, 100 records per level), 95th
+/// percentiles at 1 % / 2 % noise: θ 1.57 / 3.90 %, τ2 2.31 / 5.05 % (standard density:
+/// 5.72 / 12.35 % and 7.34 / 13.83 %).
+#[test]
+#[ignore = "100 dense records per noise level; run with --release --ignored --nocapture"]
+fn monte_carlo_dense_sopdt() {
+    let levels = run_with(Plant::Sopdt, 100, 4, &[1.0, 2.0], 2000.0);
+    println!(
+        "dense (2 000 samples per θ + τ1 + τ2)\n{}",
+        table(Plant::Sopdt, &levels)
+    );
+    check(Plant::Sopdt, &levels);
+    for lv in &levels {
+        for (i, name) in [(1, "θ"), (3, "τ2")] {
+            let p95 = percentile(&lv.errors[i], 95.0);
+            assert!(p95 <= 6.0, "dense SOPDT {} %: {name} p95 {p95}", lv.noise);
+        }
     }
 }

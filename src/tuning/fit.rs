@@ -134,7 +134,9 @@
 //! confidence, and none can pin `τ2`, so no unbiased method can meet a 5 % bound on them; their
 //! sum `θ + τ2` is determined about as well as an FOPDT's `L`. With white noise the bound
 //! scales as `σ/√N` over a record of fixed length, so a denser log (or a longer,
-//! repeated test) is what buys SOPDT accuracy, not a different fit. The
+//! repeated test) is what buys SOPDT accuracy, not a different fit: logged ten times as
+//! densely (`monte_carlo_dense_sopdt`), the 95th percentiles at 2 % noise fall to 3.9 % for
+//! `θ` and 5.05 % for `τ2` (12.35 % and 13.83 % above). The
 //! FOPDT and the second-order model (`K`, `L`, `ωn`, `ζ`) meet 1 % on the gain and 5 % on
 //! the rest at ≤ 2 % noise; the SOPDT meets them for `K` and `τ1`.
 //!
