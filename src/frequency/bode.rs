@@ -134,21 +134,70 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     let zf = Factors::new(&zeros);
     let pf = Factors::new(&poles);
     let exact_reference = zeros.len() + poles.len() > 10_000;
-    for &w in omega {
-        let x = match ts {
-            None => Complex64::new(0.0, w),
-            Some(ts) => Complex64::from_polar(1.0, w * ts),
-        };
-        let reference = if exact_reference {
+    let reference = |w: f64, x: Complex64| {
+        if exact_reference {
             let contribution =
                 |roots: &[Complex64]| roots.iter().map(|r| factor_arg(w, ts, *r)).sum::<f64>();
             gain_arg + contribution(&zeros) - contribution(&poles)
         } else {
             gain_arg + zf.phase(w, x, ts) - pf.phase(w, x, ts)
+        }
+    };
+    // Continuous time: between neighbouring frequencies the phase of the factor jω − r
+    // (r = a + jb) moves by at most Δω·|a|/(a² + d²), d the distance from b to the interval
+    // (the largest slope of arctan((ω − b)/a) on it). When the sum over all factors is
+    // below `STEP_BOUND` < π, the true change is the principal value of the change of arg G
+    // and the phase is carried from the previous frequency with no reference needed.
+    // `slow_sum` = Σ 1/|a| bounds the sum with d = 0 (∞ with a root on the axis).
+    const STEP_BOUND: f64 = 2.5;
+    let axis: Vec<(f64, f64)> = zeros
+        .iter()
+        .chain(&poles)
+        .map(|r| (r.re.abs(), r.im))
+        .collect();
+    let slow_sum: f64 = axis.iter().map(|&(a, _)| 1.0 / a).sum();
+    let step_bound = |w0: f64, w1: f64| -> f64 {
+        let (lo, hi) = if w0 <= w1 { (w0, w1) } else { (w1, w0) };
+        let dw = hi - lo;
+        if dw * slow_sum < STEP_BOUND {
+            return dw * slow_sum;
+        }
+        let mut sum = 0.0;
+        for &(a, b) in &axis {
+            let d = (lo - b).max(b - hi).max(0.0);
+            sum += dw * a / (a * a + d * d);
+        }
+        // NaN (a root on the axis inside the interval) fails the test below.
+        sum
+    };
+    let mut previous: Option<(f64, f64, f64)> = None; // (ω, arg G, phase)
+    for &w in omega {
+        let (v, x) = match ts {
+            None => (
+                g.num().eval_jw(w) / g.den().eval_jw(w),
+                Complex64::new(0.0, w),
+            ),
+            Some(ts) => {
+                let x = Complex64::from_polar(1.0, w * ts);
+                (g.eval(x), x)
+            }
         };
-        let v = g.eval(x);
         let exact = v.arg();
-        let phase = exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round();
+        let carried = match previous {
+            Some((w0, arg0, phase0)) if ts.is_none() && exact.is_finite() => {
+                let bound = step_bound(w0, w);
+                (bound < STEP_BOUND).then(|| {
+                    let step = exact - arg0;
+                    phase0 + step - 2.0 * PI * (step / (2.0 * PI)).round()
+                })
+            }
+            _ => None,
+        };
+        let phase = carried.unwrap_or_else(|| {
+            let reference = reference(w, x);
+            exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round()
+        });
+        previous = Some((w, exact, phase));
         let mag2 = v.norm_sqr();
         let mag = if mag2.is_finite() && mag2 > f64::MIN_POSITIVE {
             mag2.sqrt()
@@ -322,6 +371,92 @@ pub(crate) fn factor_arg(w: f64, ts: Option<f64>, r: Complex64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The phase carried between neighbouring frequencies (when the slope bound allows) is
+    /// the phase the per-frequency branch reference gives, on random continuous systems with
+    /// lightly damped, unstable, integrating and imaginary-axis roots, on sorted, reversed,
+    /// shuffled and repeated grids.
+    #[test]
+    fn carried_phase_equals_the_reference_phase() {
+        let mut seed = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..200 {
+            let roots = |n: usize, next: &mut dyn FnMut() -> f64| {
+                let mut r = Vec::new();
+                while r.len() < n {
+                    let kind = next();
+                    let re = if kind < 0.1 {
+                        0.0
+                    } else if kind < 0.3 {
+                        -1e-3 * next()
+                    } else {
+                        (next() - 0.7) * 10.0
+                    };
+                    if r.len() + 2 <= n && next() < 0.6 {
+                        let im = 10.0 * next();
+                        r.push(Complex64::new(re, im));
+                        r.push(Complex64::new(re, -im));
+                    } else {
+                        r.push(Complex64::new(re, 0.0));
+                    }
+                }
+                r
+            };
+            let nz = (next() * 5.0) as usize;
+            let np = nz + 1 + (next() * 6.0) as usize;
+            let zeros = roots(nz, &mut next);
+            let poles = roots(np, &mut next);
+            let num = crate::Polynomial::from_roots(&zeros).unwrap();
+            let den = crate::Polynomial::from_roots(&poles).unwrap();
+            let g = TransferFunction::from_polynomials(num, den, None).unwrap();
+            let mut w = logspace(-3.0, 2.0, 400);
+            match case % 4 {
+                1 => w.reverse(),
+                2 => {
+                    for i in (1..w.len()).rev() {
+                        let j = (next() * (i + 1) as f64) as usize;
+                        w.swap(i, j.min(i));
+                    }
+                }
+                3 => {
+                    let dup = w.clone();
+                    w.extend(dup);
+                }
+                _ => {}
+            }
+            let b = rational_bode(&g, &w).unwrap();
+            let (zeros, poles) = (
+                robust_roots(g.num()).unwrap(),
+                robust_roots(g.den()).unwrap(),
+            );
+            for (k, &wk) in w.iter().enumerate() {
+                let v = g.freq_response(wk);
+                if !(v.norm() > 1e-300 && v.norm() < 1e300) {
+                    continue;
+                }
+                let reference: f64 = zeros.iter().map(|r| factor_arg(wk, None, *r)).sum::<f64>()
+                    - poles.iter().map(|r| factor_arg(wk, None, *r)).sum::<f64>()
+                    + if g.num().leading() / g.den().leading() < 0.0 {
+                        PI
+                    } else {
+                        0.0
+                    };
+                let exact = v.arg();
+                let want = exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round();
+                assert!(
+                    (b.phase_deg[k] - want.to_degrees()).abs() < 1e-9,
+                    "case {case}, ω = {wk}: {} vs {}",
+                    b.phase_deg[k],
+                    want.to_degrees()
+                );
+            }
+        }
+    }
 
     /// The fast branch reference tracks the exact continuous factor phases to 2e-5 rad per
     /// factor, for stable, unstable, undamped and integrating roots, continuous and discrete.

@@ -268,6 +268,20 @@ impl Polynomial {
             .fold(Complex64::new(0.0, 0.0), |acc, &c| acc * z + c)
     }
 
+    /// Value at `jω` on the imaginary axis: Horner's scheme with the product by `jω` written
+    /// out (`(a + jb)·jω = −bω + jaω`), the same operations as
+    /// [`eval_complex`](Self::eval_complex) at `0 + jω` without the products by zero.
+    #[must_use]
+    pub(crate) fn eval_jw(&self, w: f64) -> Complex64 {
+        let (mut re, mut im) = (0.0f64, 0.0f64);
+        for &c in &self.coeffs {
+            let r = -im * w + c;
+            im = re * w;
+            re = r;
+        }
+        Complex64::new(re, im)
+    }
+
     /// The derivative d/ds.
     ///
     /// ```

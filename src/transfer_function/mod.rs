@@ -369,7 +369,7 @@ impl TransferFunction {
     #[must_use]
     pub fn freq_response(&self, omega: f64) -> Complex64 {
         match self.ts {
-            None => self.eval(Complex64::new(0.0, omega)),
+            None => self.num.eval_jw(omega) / self.den.eval_jw(omega),
             Some(ts) => self.eval(Complex64::from_polar(1.0, omega * ts)),
         }
     }
