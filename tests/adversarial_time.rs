@@ -110,8 +110,10 @@ fn adversarial_corpus_time_half() {
     linearize_cases(&mut c);
     metrics_cases(&mut c);
     plants_cases(&mut c);
+    more_cases(&mut c);
     let cases = c.0;
     assert!(cases.len() >= 160, "only {} cases", cases.len());
+    eprintln!("adversarial corpus (time half): {} cases", cases.len());
 
     std::thread::spawn(|| loop {
         std::thread::sleep(Duration::from_millis(250));
@@ -1339,6 +1341,239 @@ fn control_cases(c: &mut Corpus) {
 
 // ---------------------------------------------------------------------------------------
 // tuning
+
+fn more_cases(c: &mut Corpus) {
+    use kendali::linearize::{
+        finite_difference_jacobians, jacobians, linearize_numeric, FiniteDifferenceOptions,
+    };
+    use kendali::tuning::{
+        simc_pi_integrating, ziegler_nichols_closed_loop, FitOptions, IpdtParameters, ProcessData,
+        UltimateParameters,
+    };
+    // PID analysis
+    for (name, h, class) in [
+        ("nan", f64::NAN, Class::Err("InvalidParameter")),
+        ("0", 0.0, Class::Err("InvalidParameter")),
+        ("-1", -1.0, Class::Err("InvalidParameter")),
+        ("1e-300", 1e-300, Finite),
+        ("0.01", 0.01, Finite),
+    ] {
+        c.add(
+            format!("pid discrete_transfer_function h {name}"),
+            class,
+            move || {
+                let p = pid_with((1.0, 1.0, 0.1), PidOptions::default())?;
+                let d = p.discrete_transfer_function(h)?;
+                let mut v = d.numerator.to_vec();
+                v.extend(d.denominator);
+                Ok(v)
+            },
+        );
+    }
+    c.add("pid transfer_function huge gains", Finite, || {
+        let p = pid_with((1e300, 1e300, 1e300), PidOptions::default())?;
+        let c = p.transfer_function();
+        let mut v = c.numerator.to_vec();
+        v.extend(c.denominator);
+        Ok(v)
+    });
+    // rules on ultimate / integrating models
+    for (name, ku, tu, class) in [
+        ("ku nan", f64::NAN, 1.0, Class::Err("InvalidParameter")),
+        ("ku 0", 0.0, 1.0, Class::Err("InvalidParameter")),
+        ("tu inf", 1.0, f64::INFINITY, Class::Err("InvalidParameter")),
+        ("tu 5e-324", 1.0, 5e-324, Class::Err("MethodNotApplicable")),
+        ("ordinary", 4.0, 2.0, Finite),
+    ] {
+        c.add(format!("zn closed loop {name}"), class, move || {
+            let u = UltimateParameters {
+                ultimate_gain: ku,
+                ultimate_period: tu,
+            };
+            let t = ziegler_nichols_closed_loop(ControllerType::Pid, &u)?;
+            Ok(vec![t.kp(), t.ki(), t.kd()])
+        });
+    }
+    for (name, kv, l, class) in [
+        ("kv nan", f64::NAN, 1.0, Class::Err("InvalidParameter")),
+        ("kv 0", 0.0, 1.0, Class::Err("InvalidParameter")),
+        ("L -1", 1.0, -1.0, Class::Err("InvalidParameter")),
+        ("ordinary", 0.5, 1.0, Finite),
+    ] {
+        c.add(format!("simc pi integrating {name}"), class, move || {
+            let m = IpdtParameters {
+                velocity_gain: kv,
+                dead_time: l,
+            };
+            let t = simc_pi_integrating(&m, None)?;
+            Ok(vec![t.kp(), t.ki()])
+        });
+    }
+    // identification methods and fits
+    let record = || {
+        let t = grid(400, 0.05);
+        let y = DelayedTransferFunction::fopdt(2.0, 1.0, 3.0)
+            .unwrap()
+            .step_response(&t)
+            .unwrap();
+        (t, y)
+    };
+    let fo = |m: FopdtParameters| vec![m.gain, m.dead_time, m.time_constant];
+    c.add("step test smith", Finite, move || {
+        let (t, y) = record();
+        Ok(fo(StepTest::new(&t, &y, 1.0)?.smith()?.model))
+    });
+    c.add("step test area", Finite, move || {
+        let (t, y) = record();
+        Ok(fo(StepTest::new(&t, &y, 1.0)?.area()?.model))
+    });
+    c.add(
+        "step test two-point p1 > p2",
+        Class::Err("InvalidParameter"),
+        move || {
+            let (t, y) = record();
+            Ok(fo(StepTest::new(&t, &y, 1.0)?.two_point(0.7, 0.3)?.model))
+        },
+    );
+    c.add(
+        "step test two-point p nan",
+        Class::Err("InvalidParameter"),
+        move || {
+            let (t, y) = record();
+            Ok(fo(StepTest::new(&t, &y, 1.0)?
+                .two_point(f64::NAN, 0.3)?
+                .model))
+        },
+    );
+    c.add(
+        "step test symmetric tangent nan",
+        Class::Err("InvalidParameter"),
+        move || {
+            let (t, y) = record();
+            Ok(fo(StepTest::new(&t, &y, 1.0)?
+                .symmetric_tangent(f64::NAN)?
+                .model))
+        },
+    );
+    c.add(
+        "step test ipdt on a settling record",
+        Class::Err("MethodNotApplicable"),
+        move || {
+            let (t, y) = record();
+            let m = StepTest::new(&t, &y, 1.0)?.ipdt()?;
+            Ok(vec![m.model.velocity_gain, m.model.dead_time])
+        },
+    );
+    c.add("step test fit fopdt", Finite, move || {
+        let (t, y) = record();
+        Ok(fo(StepTest::new(&t, &y, 1.0)?
+            .fit_fopdt(&FitOptions::default())?
+            .model))
+    });
+    c.add(
+        "step test fit max_iterations 0",
+        Class::Err("InvalidParameter"),
+        move || {
+            let (t, y) = record();
+            let o = FitOptions {
+                max_iterations: 0,
+                ..FitOptions::default()
+            };
+            Ok(fo(StepTest::new(&t, &y, 1.0)?.fit_fopdt(&o)?.model))
+        },
+    );
+    c.add(
+        "step test with_step_time nan",
+        Class::Err("InvalidParameter"),
+        move || {
+            let (t, y) = record();
+            let s = StepTest::new(&t, &y, 1.0)?.with_step_time(f64::NAN)?;
+            Ok(vec![s.step_time()])
+        },
+    );
+    c.add(
+        "process data constant input",
+        Class::Err("NoExcitation"),
+        move || {
+            let (t, y) = record();
+            let u = vec![1.0; t.len()];
+            Ok(fo(ProcessData::new(&t, &u, &y)?
+                .fit_fopdt(&FitOptions::default())?
+                .model))
+        },
+    );
+    c.add("process data u nan", Class::Err("NonFinite"), move || {
+        let (t, y) = record();
+        let mut u = vec![1.0; t.len()];
+        u[0] = 0.0;
+        u[3] = f64::NAN;
+        Ok(fo(ProcessData::new(&t, &u, &y)?
+            .fit_fopdt(&FitOptions::default())?
+            .model))
+    });
+    c.add("csv file that does not exist", Class::Err("Csv"), || {
+        let cols = kendali::tuning::csv::CsvColumns::by_index(0, 1, 2);
+        kendali::tuning::csv::LoggedRecord::from_csv_file("/nonexistent/kendali.csv", &cols)
+            .map(|_| vec![])
+    });
+    // linearize variants
+    c.add("jacobians at inf", Class::Err("NonFinite"), || {
+        let j = jacobians(&Scaled(1.0), &[f64::INFINITY, 0.0], &[0.0])?;
+        Ok(j.a.as_slice().to_vec())
+    });
+    c.add(
+        "jacobians wrong x length",
+        Class::Err("DimensionMismatch"),
+        || {
+            let j = jacobians(&Scaled(1.0), &[0.0], &[0.0])?;
+            Ok(j.a.as_slice().to_vec())
+        },
+    );
+    c.add(
+        "finite differences step nan",
+        Class::Err("InvalidParameter"),
+        || {
+            let o = FiniteDifferenceOptions {
+                relative_step: f64::NAN,
+                ..FiniteDifferenceOptions::default()
+            };
+            let j = finite_difference_jacobians(&DcMotor::published(), &[0.0, 0.0], &[0.0], &o)?;
+            Ok(j.a.as_slice().to_vec())
+        },
+    );
+    c.add("finite differences at 1e300", Finite, || {
+        let j = finite_difference_jacobians(
+            &DcMotor::published(),
+            &[1e300, 0.0],
+            &[0.0],
+            &FiniteDifferenceOptions::default(),
+        )?;
+        Ok(j.a.as_slice().to_vec())
+    });
+    c.add("linearize_numeric ordinary", Finite, || {
+        let ss = linearize_numeric(
+            &DcMotor::published(),
+            &[0.0, 0.0],
+            &[0.0],
+            &FiniteDifferenceOptions::default(),
+        )?;
+        Ok(ss.a().as_slice().to_vec())
+    });
+    c.add(
+        "lti model of an improper tf",
+        Class::Err("Improper"),
+        || {
+            let ss = TransferFunction::new(&[1.0, 0.0, 0.0], &[1.0, 1.0])?.to_state_space()?;
+            LtiModel::new(ss).map(|_| vec![])
+        },
+    );
+    // metrics from a response object
+    c.add("step info from_response", Finite, || {
+        let r = lag().step_response(&grid(200, 0.05))?;
+        let s = StepInfo::from_response(&r, 0, StepInfoOptions::default())?;
+        Ok(vec![s.rise_time, s.peak])
+    });
+}
 
 fn tuning_cases(c: &mut Corpus) {
     let kp = |t: kendali::tuning::Tuning| vec![t.kp(), t.ti(), t.td()];
