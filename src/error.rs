@@ -174,7 +174,7 @@ pub enum Error {
 
     /// The adaptive step size fell below what floating point can resolve.
     #[error(
-        "step size underflow at t = {t} (h = {h}): the problem may be stiff; use a stiff method"
+        "step size underflow at t = {t:.6e} (h = {h:.3e}): the solution may blow up there (a finite-time singularity), or the problem is stiff for an explicit method (use Rodas4)"
     )]
     StepSizeUnderflow {
         /// The time reached.
@@ -301,7 +301,7 @@ pub enum Error {
     // ---- issue 12, time-domain half (simulate, response, integrate, control, tuning) ----
     /// A computed signal (a response sample, a state) exceeds the range of `f64` although
     /// every input was finite: the true result is too large to represent.
-    #[error("{what} overflows the range of f64 at t = {t:.4e}: the system is unstable or the horizon too long for these values; shorten the time grid or rescale the model")]
+    #[error("{what} overflows the range of f64 at t = {t:.4e}: the true value is too large to represent (an unstable system over a long horizon, or values near the f64 range); shorten the time grid or rescale the model's units")]
     SignalOverflow {
         /// Which signal.
         what: &'static str,

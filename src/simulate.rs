@@ -73,8 +73,9 @@ pub const MAX_OUTPUTS: usize = 16;
 /// 2-state SISO plant); the count is checked before anything is allocated.
 pub const MAX_SIMULATION_SAMPLES: usize = 10_000_000;
 
-/// The most integrator steps a run may take in total with RK4: samples × substeps
-/// (a bound on the run time; Dopri5 is bounded by its own `max_steps` per interval).
+/// The most integrator steps a run may take in total (a bound on its run time): with RK4,
+/// samples × substeps, checked before the run; with Dopri5, accepted plus rejected steps
+/// summed over the intervals (each interval's `max_steps` is capped at this too).
 pub const MAX_SIMULATION_STEPS: usize = 1_000_000_000;
 
 /// A scalar signal of time: set points and disturbances.
@@ -780,28 +781,49 @@ fn check_signal_values(r: &[f64], y: &[f64], uy: &[f64]) -> Result<()> {
     Ok(())
 }
 
-/// Records sized for `samples` entries, allocated up front.
-fn records<S>(samples: usize, p: usize, m: usize) -> SimulationResult<S> {
-    let rows = |k: usize| {
-        (0..k)
-            .map(|_| Vec::with_capacity(samples))
-            .collect::<Vec<_>>()
-    };
-    SimulationResult {
-        t: Vec::with_capacity(samples),
-        y: rows(p),
-        measured: rows(p),
-        u: rows(m),
-        r: rows(p),
-        x: Vec::with_capacity(samples),
-        stats: IntegrationStats::default(),
+/// Records sized for `samples` entries, allocated up front; an allocation the system refuses
+/// (a raised `max_samples`) is [`Error::TooLarge`], not an abort.
+fn records<S>(samples: usize, p: usize, m: usize) -> Result<SimulationResult<S>> {
+    fn buffer<T>(samples: usize) -> Result<Vec<T>> {
+        let mut v = Vec::new();
+        v.try_reserve_exact(samples).map_err(|_| Error::TooLarge {
+            what: "samples of the simulation records (the allocation was refused)",
+            requested: samples,
+            limit: MAX_SIMULATION_SAMPLES,
+        })?;
+        Ok(v)
     }
+    let rows = |k: usize| (0..k).map(|_| buffer(samples)).collect::<Result<Vec<_>>>();
+    Ok(SimulationResult {
+        t: buffer(samples)?,
+        y: rows(p)?,
+        measured: rows(p)?,
+        u: rows(m)?,
+        r: rows(p)?,
+        x: buffer(samples)?,
+        stats: IntegrationStats::default(),
+    })
 }
 
-fn add_stats(total: &mut IntegrationStats, s: IntegrationStats) {
-    total.rhs_evaluations += s.rhs_evaluations;
-    total.accepted_steps += s.accepted_steps;
-    total.rejected_steps += s.rejected_steps;
+fn add_stats(total: &mut IntegrationStats, s: IntegrationStats) -> Result<()> {
+    total.rhs_evaluations = total.rhs_evaluations.saturating_add(s.rhs_evaluations);
+    total.accepted_steps = total.accepted_steps.saturating_add(s.accepted_steps);
+    total.rejected_steps = total.rejected_steps.saturating_add(s.rejected_steps);
+    if total.steps() > MAX_SIMULATION_STEPS {
+        return Err(Error::TooLarge {
+            what: "Dopri5 steps of the simulation (summed over the sample intervals)",
+            requested: total.steps(),
+            limit: MAX_SIMULATION_STEPS,
+        });
+    }
+    Ok(())
+}
+
+/// Dopri5 options with the per-interval step budget capped at [`MAX_SIMULATION_STEPS`].
+fn bounded(o: &Dopri5Options) -> Dopri5Options {
+    let mut o = o.clone();
+    o.max_steps = o.max_steps.min(MAX_SIMULATION_STEPS);
+    o
 }
 
 /// Simulates `plant` under the sampled `controller` from `x0`; see the
@@ -819,7 +841,8 @@ fn add_stats(total: &mut IntegrationStats, s: IntegrationStats) {
 ///   (set point, disturbance) or plant output that is not finite at a sample;
 /// - [`Error::TooLarge`] when the run would record more than
 ///   [`SimulationOptions::max_samples`] samples (default [`MAX_SIMULATION_SAMPLES`]), or RK4
-///   would take more than [`MAX_SIMULATION_STEPS`] steps (both checked before allocating);
+///   would take more than [`MAX_SIMULATION_STEPS`] steps (both checked before allocating), or
+///   Dopri5 takes more than that in total, or the system refuses the records' allocation;
 /// - integration errors ([`Error::NonFiniteState`], [`Error::MaxStepsReached`], …) with the
 ///   time reached, when the loop diverges.
 // Channel loops index several parallel buffers at once.
@@ -842,11 +865,11 @@ where
     crate::error::check_finite("x0", x0.as_slice())?;
     let ts = options.sample_time;
     let act = options.actuator;
-    let mut out = records::<S>(samples + 1, p, m);
+    let mut out = records::<S>(samples + 1, p, m)?;
     let mut rk4 = Rk4::<S>::new();
     let mut guard = StabilityGuard::default();
     let mut dopri = match &options.integrator {
-        Integrator::Dopri5(o) => Some(Dopri5::<S>::new(o.clone())?),
+        Integrator::Dopri5(o) => Some(Dopri5::<S>::new(bounded(o))?),
         Integrator::Rk4 { .. } => None,
     };
     let substeps = match options.integrator {
@@ -923,8 +946,9 @@ where
         match dopri.as_mut() {
             Some(d) => {
                 let res = d.advance(&held, t, &mut x, t_next);
-                add_stats(&mut out.stats, d.stats());
+                let budget = add_stats(&mut out.stats, d.stats());
                 res.map_err(|e| blame_disturbance(e, &options.input_disturbance, m, t, t_next))?;
+                budget?;
             }
             None => {
                 let h = ts / substeps as f64;
@@ -1074,10 +1098,10 @@ where
     )?;
     crate::error::check_finite("z0", z0.as_slice())?;
     let ts = options.sample_time;
-    let mut out = records::<S>(samples + 1, p, m);
+    let mut out = records::<S>(samples + 1, p, m)?;
     let mut rk4 = Rk4::<S>::new();
     let mut dopri = match &options.integrator {
-        Integrator::Dopri5(o) => Some(Dopri5::<S>::new(o.clone())?),
+        Integrator::Dopri5(o) => Some(Dopri5::<S>::new(bounded(o))?),
         Integrator::Rk4 { .. } => None,
     };
     let substeps = match options.integrator {
@@ -1120,8 +1144,9 @@ where
         match dopri.as_mut() {
             Some(d) => {
                 let res = d.advance(&sys, t, &mut z, t_next);
-                add_stats(&mut out.stats, d.stats());
+                let budget = add_stats(&mut out.stats, d.stats());
                 res?;
+                budget?;
             }
             None => {
                 let h = ts / substeps as f64;

@@ -55,6 +55,14 @@ fn wild_positive() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// Cases per property: `KENDALI_EXTREMES_CASES`, default 64.
+fn cases() -> u32 {
+    std::env::var("KENDALI_EXTREMES_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(64)
+}
+
 fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -92,7 +100,9 @@ impl NonlinearModel for Scaled {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    // 64 cases each in `cargo test`; `.ci/run` runs a deeper, still bounded pass
+    // (KENDALI_EXTREMES_CASES=2000) as the fuzz stand-in on machines without nightly.
+    #![proptest_config(ProptestConfig::with_cases(cases()))]
 
     // ------------------------------------------------------------------ control (fuzz)
 

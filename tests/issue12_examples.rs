@@ -445,5 +445,25 @@ mod time_half {
             })
         ));
     }
+
+    #[test]
+    fn new_messages_print_extreme_numbers_in_scientific_notation() {
+        let m = Error::SignalOverflow {
+            what: "the response",
+            t: 1.234_567e300,
+        }
+        .to_string();
+        assert!(m.contains("t = 1.2346e300") && m.len() < 300, "{m}");
+        let m = Error::StepOutsideStability {
+            t: 1e-300,
+            h: 0.1,
+            h_lambda: 10.0,
+            h_max: 0.02547,
+        }
+        .to_string();
+        assert!(m.contains("h = 1.0000e-1") && m.contains("2.547e-2"), "{m}");
+        let m = Error::ModelNonFinite { t: 5e-324 }.to_string();
+        assert!(!m.contains("stiff") && m.contains("4.940656e-324"), "{m}");
+    }
 }
 // ======================== end of the time-domain half ==============================
