@@ -233,6 +233,34 @@ const NASTY: [f64; 12] = [
 // simulate
 
 fn simulate_cases(c: &mut Corpus) {
+    c.add(
+        "simulate max_samples raised, 1e19 samples",
+        Class::Err("TooLarge"),
+        || {
+            // the limit raised by the user: the allocation (8e19 bytes) is refused, not aborted
+            run_sim(SimulationOptions {
+                sample_time: 1.0,
+                duration: 1e19,
+                max_samples: usize::MAX,
+                ..Default::default()
+            })
+        },
+    );
+    c.add(
+        "simulate dopri5 max_steps usize::MAX, h_max 1e-300",
+        Class::Err("MaxStepsReached"),
+        || {
+            run_sim(SimulationOptions {
+                duration: 0.01,
+                integrator: Integrator::Dopri5(Dopri5Options {
+                    h_max: 1e-300,
+                    max_steps: usize::MAX,
+                    ..Dopri5Options::default()
+                }),
+                ..Default::default()
+            })
+        },
+    );
     for (name, v) in SPECIALS {
         let class = match name {
             "1e-300" | "subnormal" => Class::Err("TooLarge"),
@@ -1018,6 +1046,32 @@ fn integrate_cases(c: &mut Corpus) {
             let sys = ClosureSystem::new(1, |_t, x: &[f64], dx: &mut [f64]| dx[0] = x[0] * x[0]);
             let mut x = [1.0];
             Dopri5::new(Dopri5Options::default())?.advance(&sys, 0.0, &mut x, 2.0)?;
+            Ok(x.to_vec())
+        },
+    );
+    c.add(
+        "dopri5 h_max 1e-300 fails fast",
+        Class::Err("MaxStepsReached"),
+        || {
+            let mut x = [1.0];
+            let o = Dopri5Options {
+                h_max: 1e-300,
+                ..Dopri5Options::default()
+            };
+            Dopri5::new(o)?.advance(&decay(1.0), 0.0, &mut x, 1.0)?;
+            Ok(x.to_vec())
+        },
+    );
+    c.add(
+        "rodas4 h_max 1e-300 fails fast",
+        Class::Err("MaxStepsReached"),
+        || {
+            let mut x = [1.0];
+            let o = Rodas4Options {
+                h_max: 1e-300,
+                ..Rodas4Options::default()
+            };
+            Rodas4::new(o)?.advance(&decay(1.0), 0.0, &mut x, 1.0)?;
             Ok(x.to_vec())
         },
     );

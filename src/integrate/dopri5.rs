@@ -97,7 +97,8 @@ pub struct Dopri5Options {
     pub h_init: Option<f64>,
     /// Largest step size, > 0. Default ∞ (in practice the span).
     pub h_max: f64,
-    /// Budget of attempted steps per call; exceeding it returns [`Error::MaxStepsReached`].
+    /// Budget of attempted steps per call; exceeding it returns [`Error::MaxStepsReached`] (at
+    /// once if `h_max · max_steps` is shorter than the span).
     /// Default 100 000.
     pub max_steps: usize,
     /// Safety factor of the controller, in (0, 1). Default 0.9.
@@ -303,7 +304,10 @@ impl<S: StateVector> Dopri5<S> {
     /// - [`Error::DimensionMismatch`] if `x` or a per-component tolerance does not have
     ///   `sys.dimension()` entries; [`Error::NonFinite`] if `x` is not finite;
     /// - [`Error::NonFiniteState`], [`Error::StepSizeUnderflow`], [`Error::MaxStepsReached`] with
-    ///   the time reached (then `x` holds the state at that time).
+    ///   the time reached (then `x` holds the state at that time); `MaxStepsReached` at once
+    ///   when `h_max · max_steps` cannot cover the span;
+    /// - [`Error::ModelNonFinite`] when the model returns NaN/∞ from a finite state for every
+    ///   step size tried.
     ///
     /// # Examples
     /// ```
@@ -450,6 +454,11 @@ impl<S: StateVector> Adaptive<S> for Dopri5<S> {
         let expo1 = 0.2 - 0.75 * beta;
         let (facc1, facc2) = (1.0 / o.fac_min, 1.0 / o.fac_max);
         let max_steps = o.max_steps;
+        // Fail fast: steps of at most h_max cannot cover the span within the budget (h_max =
+        // 1e-300 would otherwise run max_steps steps before saying so).
+        if t_end - t0 > h_max * max_steps as f64 * (1.0 + 1e-12) {
+            return Err(Error::MaxStepsReached { t: t0, max_steps });
+        }
 
         for k in &mut self.k {
             k.set_dimension(n);

@@ -127,7 +127,7 @@ pub struct Rodas4Options {
     pub h_init: Option<f64>,
     /// Largest step size, > 0. Default ∞.
     pub h_max: f64,
-    /// Budget of attempted steps per call. Default 100 000.
+    /// Budget of attempted steps per call (checked at once against `h_max`). Default 100 000.
     pub max_steps: usize,
 }
 
@@ -306,7 +306,9 @@ impl<S: StateVector> Rodas4<S> {
     ///   `sys.dimension()` entries; [`Error::NonFinite`] if `x` is not finite;
     /// - [`Error::NonFiniteState`], [`Error::StepSizeUnderflow`] (also after repeated singular
     ///   stage matrices), [`Error::MaxStepsReached`] with the time reached (then `x` holds the
-    ///   state there).
+    ///   state there; at once when `h_max · max_steps` cannot cover the span);
+    /// - [`Error::ModelNonFinite`] when the model returns NaN/∞ (derivative or Jacobian) from a
+    ///   finite state for every step size tried.
     ///
     /// # Examples
     /// ```
@@ -430,6 +432,11 @@ impl<S: StateVector> Adaptive<S> for Rodas4<S> {
         let (rtol, atol) = (&o.rtol, &o.atol);
         let h_max = o.h_max.min(t_end - t0);
         let max_steps = o.max_steps;
+        // Fail fast: steps of at most h_max cannot cover the span within the budget (h_max =
+        // 1e-300 would otherwise run max_steps steps before saying so).
+        if t_end - t0 > h_max * max_steps as f64 * (1.0 + 1e-12) {
+            return Err(Error::MaxStepsReached { t: t0, max_steps });
+        }
         for b in self.k.iter_mut().chain(self.cont.iter_mut()) {
             b.set_dimension(n);
         }
