@@ -43,7 +43,7 @@
 //! use kendali::TransferFunction;
 //! let g = DelayedTransferFunction::new(TransferFunction::new(&[1.0], &[1.0, 1.0])?, 0.5)?;
 //! let t: Vec<f64> = (0..=300).map(|k| k as f64 * 0.01).collect();
-//! let y = g.step_response(&t)?;
+//! let y = g.step_response(&t)?.output(0);
 //! assert_eq!(y[50], 0.0);                                 // nothing before t = L
 //! assert!((y[150] - (1.0 - (-1.0f64).exp())).abs() < 1e-12); // 1 − e^(−(t − L))
 //! let p = pade(0.5, 1)?;                                   // (1 − s/4)/(1 + s/4)
@@ -54,7 +54,7 @@
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use crate::{Error, Result, TransferFunction};
+use crate::{Error, Result, TimeResponse, TransferFunction};
 
 /// A continuous-time transfer function with an input (dead-time) delay: `G(s)·e^(−L·s)`.
 ///
@@ -152,7 +152,7 @@ impl DelayedTransferFunction {
     /// # Examples
     /// ```
     /// let g = kendali::delay::DelayedTransferFunction::ipdt(0.5, 1.0)?;
-    /// let y = g.step_response(&[0.0, 1.0, 2.0, 3.0])?;
+    /// let y = g.step_response(&[0.0, 1.0, 2.0, 3.0])?.output(0);
     /// assert_eq!(y, vec![0.0, 0.0, 0.5, 1.0]);
     /// # Ok::<(), kendali::Error>(())
     /// ```
@@ -255,12 +255,12 @@ impl DelayedTransferFunction {
     /// // L = 0.25 on a grid of 0.1: a fractional delay of 2.5 samples, still exact.
     /// let g = kendali::delay::DelayedTransferFunction::fopdt(1.0, 0.25, 1.0)?;
     /// let t: Vec<f64> = (0..=20).map(|k| k as f64 * 0.1).collect();
-    /// let y = g.step_response(&t)?;
+    /// let y = g.step_response(&t)?.output(0);
     /// assert_eq!(y[2], 0.0);
     /// assert!((y[3] - (1.0 - (-0.05f64).exp())).abs() < 1e-14);
     /// # Ok::<(), kendali::Error>(())
     /// ```
-    pub fn step_response(&self, t: &[f64]) -> Result<Vec<f64>> {
+    pub fn step_response(&self, t: &[f64]) -> Result<TimeResponse> {
         let u = vec![1.0; t.len()];
         self.forced_response(t, &u)
     }
@@ -276,11 +276,16 @@ impl DelayedTransferFunction {
     /// ```
     /// // A pure delay of 0.3 s on a 0.1 s grid: the input comes out three samples later.
     /// let g = kendali::delay::DelayedTransferFunction::new(kendali::TransferFunction::gain(1.0), 0.3)?;
-    /// let y = g.forced_response(&[0.0, 0.1, 0.2, 0.3, 0.4], &[1.0, 2.0, 3.0, 4.0, 5.0])?;
+    /// let y = g.forced_response(&[0.0, 0.1, 0.2, 0.3, 0.4], &[1.0, 2.0, 3.0, 4.0, 5.0])?.output(0);
     /// assert_eq!(y, vec![0.0, 0.0, 0.0, 1.0, 2.0]);
     /// # Ok::<(), kendali::Error>(())
     /// ```
-    pub fn forced_response(&self, t: &[f64], u: &[f64]) -> Result<Vec<f64>> {
+    pub fn forced_response(&self, t: &[f64], u: &[f64]) -> Result<TimeResponse> {
+        Ok(TimeResponse::single_output(t, self.forced_samples(t, u)?))
+    }
+
+    /// [`DelayedTransferFunction::forced_response`]'s output samples.
+    pub(crate) fn forced_samples(&self, t: &[f64], u: &[f64]) -> Result<Vec<f64>> {
         if t.len() != u.len() {
             return Err(Error::DimensionMismatch {
                 what: "t and u",
@@ -325,12 +330,17 @@ impl DelayedTransferFunction {
     /// // K·e^(−τs)/(Ts + 1): on [τ, 2τ) the loop is still open, y = K(1 − e^(−(t−τ)/T)).
     /// let g = kendali::delay::DelayedTransferFunction::fopdt(0.5, 1.0, 2.0)?;
     /// let t: Vec<f64> = (0..=300).map(|k| k as f64 * 0.01).collect();
-    /// let y = g.feedback_step_response(&t)?;
+    /// let y = g.feedback_step_response(&t)?.output(0);
     /// assert_eq!(y[50], 0.0);
     /// assert!((y[150] - 0.5 * (1.0 - (-0.25f64).exp())).abs() < 1e-9);
     /// # Ok::<(), kendali::Error>(())
     /// ```
-    pub fn feedback_step_response(&self, t: &[f64]) -> Result<Vec<f64>> {
+    pub fn feedback_step_response(&self, t: &[f64]) -> Result<TimeResponse> {
+        Ok(TimeResponse::single_output(t, self.feedback_step_samples(t)?))
+    }
+
+    /// [`DelayedTransferFunction::feedback_step_response`]'s output samples.
+    pub(crate) fn feedback_step_samples(&self, t: &[f64]) -> Result<Vec<f64>> {
         let dt = uniform_step(t)?;
         if !self.tf.is_proper() {
             return Err(Error::Improper {

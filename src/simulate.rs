@@ -18,6 +18,17 @@
 //! actuator value applied from t_k on, so `StepInfo::from_samples(result.t(), result.y(0), ..)`
 //! reads the response directly.
 //!
+//! # Plants
+//! The plant is anything that implements [`Plant`]: a [`NumericModel`] (a nonlinear model, a
+//! study plant, an [`LtiModel`]) or, directly, a continuous [`StateSpace`],
+//! [`TransferFunction`] or [`DelayedTransferFunction`]. A plant with dead time L sees the
+//! actuator output and the input disturbance delayed, w(t) = u(t − L) + d_in(t − L). With
+//! L = (d + f)·Ts (d whole samples, 0 ≤ f < 1) the delayed held input switches inside each
+//! interval at t_k + f·Ts, from u_(k−d−1) to u_(k−d); the loop integrates the two pieces
+//! separately, so the delay is applied exactly (no Padé approximation) and only the
+//! integrator's error remains. The last d + 2 actuator values are kept, at most
+//! [`MAX_DELAY_SAMPLES`] + 2.
+//!
 //! # Two sets of limits
 //! The [`Actuator`] limits model the hardware and act after the controller; a controller
 //! never sees them. A [`Pid`](crate::Pid)'s anti-windup acts on its *own* output limits
@@ -61,11 +72,138 @@ use crate::integrate::{
     check_dimension, Dopri5, Dopri5Options, FixedStep, IntegrationStats, OdeSystem, Rk4,
     StateVector,
 };
-use crate::linearize::{NumericModel, MAX_INPUTS};
-use crate::{Error, Result};
+use crate::delay::DelayedTransferFunction;
+use crate::linearize::{LtiModel, NumericModel, MAX_INPUTS};
+use crate::{Error, Result, StateSpace, TransferFunction};
 
 /// The most plant outputs the simulator keeps on the stack.
 pub const MAX_OUTPUTS: usize = 16;
+
+/// The most samples a plant's input delay may span ([`simulate`] keeps that many past
+/// actuator values; a delay longer than the run costs only the run's length).
+pub const MAX_DELAY_SAMPLES: usize = 1_000_000;
+
+/// What [`simulate`] and [`simulate_continuous`] accept as the plant: any [`NumericModel`]
+/// (every [`NonlinearModel`](crate::NonlinearModel), e.g. the [`plants`](crate::plants) and
+/// [`LtiModel`]), and the LTI model types directly — a continuous [`StateSpace`], a
+/// [`TransferFunction`] (through [`TransferFunction::to_state_space`]) and a
+/// [`DelayedTransferFunction`] (its rational part, with the dead time on the input).
+///
+/// The simulator calls [`realize`](Plant::realize) once, before the loop. For an LTI plant
+/// the state `x0` is that of the realisation: for a transfer function, the controllable
+/// canonical form of [`TransferFunction::to_state_space`] (zeros for a plant at rest).
+///
+/// # Examples
+/// The same plant as a transfer function and as a state-space model gives the same loop:
+/// ```
+/// use kendali::control::{ParallelGains, Pid, PidOptions};
+/// use kendali::simulate::{simulate, Signal, SimulationOptions};
+/// use kendali::{DelayedTransferFunction, TransferFunction};
+/// let g = TransferFunction::new(&[1.0], &[1.0, 3.0, 2.0])?; // 1/((s + 1)(s + 2))
+/// let o = SimulationOptions { sample_time: 0.01, duration: 5.0, setpoint: vec![Signal::step(0.0, 1.0)], ..Default::default() };
+/// let pid = Pid::new(ParallelGains { kp: 4.0, ki: 3.0, kd: 0.5 }, PidOptions::default())?;
+/// let a = simulate(&g, &mut pid.clone(), [0.0; 2], &o)?;
+/// let b = simulate(&g.to_state_space()?, &mut pid.clone(), [0.0; 2], &o)?;
+/// assert_eq!(a.y(0), b.y(0));
+/// // With 0.2 s of dead time nothing arrives before t = 0.2 s (sample 20).
+/// let d = simulate(&DelayedTransferFunction::new(g, 0.2)?, &mut pid.clone(), [0.0; 2], &o)?;
+/// assert!(d.y(0)[..=20].iter().all(|&y| y == 0.0) && d.y(0)[21] > 0.0);
+/// # Ok::<(), kendali::Error>(())
+/// ```
+pub trait Plant {
+    /// The model integrated between samples.
+    type Model: NumericModel + ?Sized;
+    /// What [`realize`](Plant::realize) returns: a reference for a model, an owned
+    /// realisation for an LTI type.
+    type Realization<'a>: core::ops::Deref<Target = Self::Model>
+    where
+        Self: 'a;
+    /// The model to integrate.
+    ///
+    /// # Errors
+    /// For the LTI types: [`Error::WrongTimeDomain`] for a discrete-time model,
+    /// [`Error::Improper`] for an improper transfer function.
+    fn realize(&self) -> Result<Self::Realization<'_>>;
+    /// Dead time on every input, seconds (≥ 0); 0 unless the plant has one.
+    fn input_delay(&self) -> f64 {
+        0.0
+    }
+}
+
+impl<M: NumericModel + ?Sized> Plant for M {
+    type Model = M;
+    type Realization<'a>
+        = &'a M
+    where
+        M: 'a;
+    fn realize(&self) -> Result<&M> {
+        Ok(self)
+    }
+}
+
+impl Plant for StateSpace {
+    type Model = LtiModel;
+    type Realization<'a> = Box<LtiModel>;
+    fn realize(&self) -> Result<Box<LtiModel>> {
+        Ok(Box::new(LtiModel::new(self.clone())?))
+    }
+}
+
+impl Plant for TransferFunction {
+    type Model = LtiModel;
+    type Realization<'a> = Box<LtiModel>;
+    fn realize(&self) -> Result<Box<LtiModel>> {
+        if self.is_discrete() {
+            return Err(Error::WrongTimeDomain {
+                operation: "simulate (a plant integrated in continuous time)",
+                needed: "continuous",
+            });
+        }
+        Ok(Box::new(LtiModel::new(self.to_state_space()?)?))
+    }
+}
+
+impl Plant for DelayedTransferFunction {
+    type Model = LtiModel;
+    type Realization<'a> = Box<LtiModel>;
+    fn realize(&self) -> Result<Box<LtiModel>> {
+        self.rational().realize()
+    }
+    fn input_delay(&self) -> f64 {
+        self.delay()
+    }
+}
+
+/// The input delay L = (d + f)·Ts as whole samples d and a fraction f ∈ [0, 1) (a ratio
+/// within 1e-9 of an integer counts as that integer, so 0.3 s on 0.1 s is 3 samples).
+fn split_delay(delay: f64, ts: f64) -> Result<(usize, f64)> {
+    if !(delay.is_finite() && delay >= 0.0) {
+        return Err(Error::InvalidParameter {
+            name: "input delay",
+            value: delay,
+            reason: "a plant's dead time must be finite and >= 0 (seconds)",
+        });
+    }
+    let ratio = delay / ts;
+    let nearest = ratio.round();
+    let whole = if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
+        nearest
+    } else {
+        ratio.floor()
+    };
+    if whole > MAX_DELAY_SAMPLES as f64 {
+        return Err(Error::TooLarge {
+            what: "input delay in samples (delay / sample_time)",
+            requested: if whole < usize::MAX as f64 {
+                whole as usize
+            } else {
+                usize::MAX
+            },
+            limit: MAX_DELAY_SAMPLES,
+        });
+    }
+    Ok((whole as usize, (ratio - whole).clamp(0.0, 1.0 - f64::EPSILON)))
+}
 
 /// A scalar signal of time: set points and disturbances.
 ///
@@ -614,12 +752,14 @@ impl<S> SimulationResult<S> {
     }
 }
 
-/// The plant over one sample interval with a held input (plus the input disturbance).
+/// The plant over one sample interval with a held input (plus the input disturbance, both
+/// delayed by the plant's input delay).
 struct HeldPlant<'p, 's, M: ?Sized> {
     plant: &'p M,
     u: [f64; MAX_INPUTS],
     m: usize,
     disturbance: &'p [Signal<'s>],
+    delay: f64,
 }
 
 impl<M: NumericModel + ?Sized> OdeSystem for HeldPlant<'_, '_, M> {
@@ -631,7 +771,7 @@ impl<M: NumericModel + ?Sized> OdeSystem for HeldPlant<'_, '_, M> {
         let mut u = self.u;
         if !self.disturbance.is_empty() {
             for (i, ui) in u.iter_mut().enumerate().take(self.m) {
-                *ui += channel(self.disturbance, i, t);
+                *ui += channel(self.disturbance, i, t - self.delay);
             }
         }
         self.plant.dynamics(x, &u[..self.m], dxdt);
@@ -715,9 +855,15 @@ fn add_stats(total: &mut IntegrationStats, s: IntegrationStats) {
 /// `setpoint`/`measurement` slices of length p (plant outputs) and writes m outputs (plant
 /// inputs); it is not reset first.
 ///
-/// `x0` may be `[f64; N]` (allocation-free loop) or `Vec<f64>`.
+/// `plant` is any [`Plant`]: a model, or a continuous [`StateSpace`], [`TransferFunction`]
+/// or [`DelayedTransferFunction`] (dead time applied exactly on the input, see the
+/// [module documentation](self#plants)). `x0` may be `[f64; N]` (allocation-free loop) or
+/// `Vec<f64>`; for an LTI plant it is the state of its realisation (see [`Plant`]).
 ///
 /// # Errors
+/// - [`Error::WrongTimeDomain`] for a discrete-time LTI plant, [`Error::Improper`] for an
+///   improper transfer function, [`Error::TooLarge`] for a dead time of more than
+///   [`MAX_DELAY_SAMPLES`] samples;
 /// - [`Error::InvalidParameter`] for invalid options (sample time, limits, signals, noise);
 /// - [`Error::DimensionMismatch`] when `x0` or a signal/noise vector does not fit the plant, or
 ///   the plant has more than [`MAX_INPUTS`] inputs / [`MAX_OUTPUTS`] outputs;
@@ -726,18 +872,21 @@ fn add_stats(total: &mut IntegrationStats, s: IntegrationStats) {
 ///   time reached, when the loop diverges.
 // Channel loops index several parallel buffers at once.
 #[allow(clippy::needless_range_loop)]
-pub fn simulate<M, C, S>(
-    plant: &M,
+pub fn simulate<P, C, S>(
+    plant: &P,
     controller: &mut C,
     x0: S,
     options: &SimulationOptions<'_>,
 ) -> Result<SimulationResult<S>>
 where
-    M: NumericModel + ?Sized,
+    P: Plant + ?Sized,
     C: Controller<f64> + ?Sized,
     S: StateVector,
 {
     let samples = options.samples()?;
+    let (delay_samples, delay_fraction) = split_delay(plant.input_delay(), options.sample_time)?;
+    let realization = plant.realize()?;
+    let plant: &P::Model = &realization;
     let (m, p) = (plant.inputs(), plant.outputs());
     check_sizes(m, p, options)?;
     check_dimension(plant.states(), &x0, "x0 (state length vs plant states)")?;
@@ -755,12 +904,26 @@ where
         Integrator::Dopri5(_) => 1,
     };
     let mut rng = options.noise.as_ref().map(|n| Pcg32::new(n.seed));
+    let delay = plant_delay(delay_samples, delay_fraction, ts);
     let mut held = HeldPlant {
         plant,
         u: [0.0; MAX_INPUTS],
         m,
         disturbance: &options.input_disturbance,
+        delay,
     };
+    // The delay line: actuator values u_j at slot j mod len, for the last len samples
+    // (u_j = 0 for j < 0); a delay longer than the run never delivers, so len is capped.
+    let line_len = delay_samples.min(samples + 1) + 2;
+    let mut line = vec![0.0; line_len * m];
+    let delayed = |line: &[f64], j: isize, i: usize| -> f64 {
+        if j < 0 {
+            0.0
+        } else {
+            line[(j as usize % line_len) * m + i]
+        }
+    };
+    let mut actuator = [0.0; MAX_INPUTS];
     let mut x = x0;
     let mut uy = [0.0; MAX_INPUTS];
     let mut y = [0.0; MAX_OUTPUTS];
@@ -771,7 +934,7 @@ where
         let t = k as f64 * ts;
         // Output with the input held at the previous sample.
         for (i, ui) in uy.iter_mut().enumerate().take(m) {
-            *ui = held.u[i] + channel(&options.input_disturbance, i, t);
+            *ui = held.u[i] + channel(&options.input_disturbance, i, t - delay);
         }
         plant.output(x.as_slice(), &uy[..m], &mut y[..p]);
         for i in 0..p {
@@ -794,9 +957,10 @@ where
             let mut ui = v[i].clamp(act.min, act.max);
             if act.rate.is_finite() {
                 let du = act.rate * ts;
-                ui = ui.clamp(held.u[i] - du, held.u[i] + du);
+                ui = ui.clamp(actuator[i] - du, actuator[i] + du);
             }
-            held.u[i] = ui;
+            actuator[i] = ui;
+            line[(k % line_len) * m + i] = ui;
             out.u[i].push(ui);
         }
         out.t.push(t);
@@ -810,26 +974,47 @@ where
             break;
         }
         let t_next = (k + 1) as f64 * ts;
-        match dopri.as_mut() {
-            Some(d) => {
-                let res = d.advance(&held, t, &mut x, t_next);
-                add_stats(&mut out.stats, d.stats());
-                res?;
+        // The plant input over [t_k, t_k+1): u(t − L) switches from u_(k−d−1) to u_(k−d)
+        // at t_k + f·Ts (see `Plant`); without a delay one piece with u_k.
+        let newest = k as isize - delay_samples as isize;
+        let switch = delay_fraction * ts;
+        let pieces: [(f64, f64, f64, isize); 2] = [
+            (t, t + switch, switch, newest - 1),
+            (t + switch, t_next, ts - switch, newest),
+        ];
+        for &(start, end, length, j) in &pieces {
+            if length <= 0.0 {
+                continue;
             }
-            None => {
-                let h = ts / substeps as f64;
-                for j in 0..substeps {
-                    rk4.step(&held, t + j as f64 * h, &mut x, h);
+            for i in 0..m {
+                held.u[i] = delayed(&line, j, i);
+            }
+            match dopri.as_mut() {
+                Some(d) => {
+                    let res = d.advance(&held, start, &mut x, end);
+                    add_stats(&mut out.stats, d.stats());
+                    res?;
                 }
-                out.stats.rhs_evaluations += 4 * substeps;
-                out.stats.accepted_steps += substeps;
-                if x.as_slice().iter().any(|v| !v.is_finite()) {
-                    return Err(Error::NonFiniteState { t: t_next });
+                None => {
+                    let h = length / substeps as f64;
+                    for step in 0..substeps {
+                        rk4.step(&held, start + step as f64 * h, &mut x, h);
+                    }
+                    out.stats.rhs_evaluations += 4 * substeps;
+                    out.stats.accepted_steps += substeps;
+                    if x.as_slice().iter().any(|v| !v.is_finite()) {
+                        return Err(Error::NonFiniteState { t: end });
+                    }
                 }
             }
         }
     }
     Ok(out)
+}
+
+/// The delay L = (d + f)·Ts as seconds, exact for a whole number of samples.
+fn plant_delay(samples: usize, fraction: f64, ts: f64) -> f64 {
+    (samples as f64 + fraction) * ts
 }
 
 /// Plant and continuous controller integrated together.
@@ -884,24 +1069,25 @@ impl<P: NumericModel + ?Sized, K: NumericModel + ?Sized> OdeSystem for Augmented
     }
 }
 
-/// Simulates `plant` under a continuous-time `controller` (a [`NumericModel`] from the errors
-/// r − y to the plant inputs, e.g. [`LtiModel`](crate::linearize::LtiModel) of a filtered PID);
-/// see the [module documentation](self). `z0` holds the plant states followed by the
-/// controller states; the records are still taken every `sample_time`.
+/// Simulates `plant` under a continuous-time `controller` (a [`Plant`] from the errors
+/// r − y to the plant inputs: a [`TransferFunction`] or [`StateSpace`] such as a filtered
+/// PID's `Pid::to_transfer_function`, or any [`NumericModel`]); see the
+/// [module documentation](self). `z0` holds the plant states followed by the controller
+/// states; the records are still taken every `sample_time`.
 ///
 /// # Errors
 /// As [`simulate`], plus [`Error::DimensionMismatch`] when the controller's inputs/outputs do
 /// not match the plant's outputs/inputs, and [`Error::MethodNotApplicable`] for a finite rate
-/// limit.
+/// limit or a plant or controller with dead time (a delay needs a history of the continuous
+/// signal: use [`simulate`] with a sampled controller).
 ///
 /// # Examples
 /// ```
-/// use kendali::linearize::LtiModel;
 /// use kendali::plants::DcMotor;
 /// use kendali::simulate::{simulate_continuous, Signal, SimulationOptions};
 /// use kendali::TransferFunction;
-/// // PI controller 10 + 40/s as a one-state model.
-/// let pi = LtiModel::new(TransferFunction::new(&[10.0, 40.0], &[1.0, 0.0])?.to_state_space()?)?;
+/// // PI controller 10 + 40/s, a one-state model.
+/// let pi = TransferFunction::new(&[10.0, 40.0], &[1.0, 0.0])?;
 /// let o = SimulationOptions { duration: 10.0, sample_time: 0.01, setpoint: vec![Signal::step(0.0, 1.0)], ..Default::default() };
 /// let r = simulate_continuous(&DcMotor::published(), &pi, vec![0.0; 3], &o)?;
 /// assert!((r.y(0).last().unwrap() - 1.0).abs() < 1e-3);
@@ -916,11 +1102,29 @@ pub fn simulate_continuous<P, K, S>(
     options: &SimulationOptions<'_>,
 ) -> Result<SimulationResult<S>>
 where
-    P: NumericModel + ?Sized,
-    K: NumericModel + ?Sized,
+    P: Plant + ?Sized,
+    K: Plant + ?Sized,
     S: StateVector,
 {
     let samples = options.samples()?;
+    for (what, delay) in [
+        ("plant", plant.input_delay()),
+        ("controller", controller.input_delay()),
+    ] {
+        if delay != 0.0 {
+            return Err(Error::MethodNotApplicable {
+                method: "simulate_continuous with a dead time",
+                reason: if what == "plant" {
+                    "the plant has an input delay: use simulate with a sampled controller, or a Padé approximation (DelayedTransferFunction::pade_approximation)"
+                } else {
+                    "the controller has an input delay: use a Padé approximation (DelayedTransferFunction::pade_approximation)"
+                },
+            });
+        }
+    }
+    let (plant_realization, controller_realization) = (plant.realize()?, controller.realize()?);
+    let (plant, controller): (&P::Model, &K::Model) =
+        (&plant_realization, &controller_realization);
     let (m, p) = (plant.inputs(), plant.outputs());
     check_sizes(m, p, options)?;
     if controller.inputs() != p || controller.outputs() != m {

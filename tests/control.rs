@@ -2,7 +2,7 @@
 //! on a saturated loop, limits and bumpless transfer by proptest, sliding-mode chattering.
 
 use kendali::control::{
-    AntiWindup, Controller, DerivativeFilter, Discretization, ParallelGains, Pid, PidOptions,
+    AntiWindup, Controller, DerivativeFilter, PidDiscretization, ParallelGains, Pid, PidOptions,
     SlidingMode, SlidingModeOptions, SlidingPid, SlidingPidOptions, StandardGains,
     SwitchingFunction,
 };
@@ -14,10 +14,10 @@ mod tol {
     pub const RECURRENCE: f64 = 1e-10;
 }
 
-const ALL: [Discretization; 3] = [
-    Discretization::ForwardEuler,
-    Discretization::BackwardEuler,
-    Discretization::Tustin,
+const ALL: [PidDiscretization; 3] = [
+    PidDiscretization::ForwardEuler,
+    PidDiscretization::BackwardEuler,
+    PidDiscretization::Tustin,
 ];
 
 /// Runs the difference equation of C(z) on `e` from rest.
@@ -56,7 +56,7 @@ fn discrete_step_response_matches_its_transfer_function() {
                 options,
             )
             .unwrap();
-            let c = pid.discrete_transfer_function(h).unwrap();
+            let c = pid.discrete_coefficients(h).unwrap();
             let expected = difference_equation(c.numerator, c.denominator, &e);
             for (k, (&ek, &uk)) in e.iter().zip(&expected).enumerate() {
                 let out = pid.update(ek, 0.0, h);
@@ -83,7 +83,7 @@ fn discrete_step_response_matches_its_transfer_function() {
         options,
     )
     .unwrap();
-    let c = pid.discrete_transfer_function(h).unwrap();
+    let c = pid.discrete_coefficients(h).unwrap();
     let expected = difference_equation(c.numerator, c.denominator, &e);
     for (&ek, &uk) in e.iter().zip(&expected) {
         assert!((pid.update(ek, 0.0, h).output - uk).abs() <= tol::RECURRENCE * (1.0 + uk.abs()));
@@ -105,7 +105,7 @@ fn continuous_coefficients_match_the_stated_formula() {
         options,
     )
     .unwrap();
-    let c = pid.transfer_function();
+    let c = pid.continuous_coefficients();
     // ((Kp·Tf + Kd) s² + (Kp + Ki·Tf) s + Ki) / (Tf s² + s)
     assert!((c.numerator[0] - 0.75).abs() < 1e-12);
     assert!((c.numerator[1] - 3.2).abs() < 1e-12);
@@ -211,11 +211,11 @@ mod strategies {
     pub fn dt() -> impl Strategy<Value = f64> {
         1e-4..0.5f64
     }
-    pub fn discretization() -> impl Strategy<Value = super::Discretization> {
+    pub fn discretization() -> impl Strategy<Value = super::PidDiscretization> {
         prop_oneof![
-            Just(super::Discretization::ForwardEuler),
-            Just(super::Discretization::BackwardEuler),
-            Just(super::Discretization::Tustin)
+            Just(super::PidDiscretization::ForwardEuler),
+            Just(super::PidDiscretization::BackwardEuler),
+            Just(super::PidDiscretization::Tustin)
         ]
     }
     pub fn anti_windup() -> impl Strategy<Value = super::AntiWindup<f64>> {
@@ -285,7 +285,7 @@ proptest! {
         let reference = unchanged.update(r, y, h).output;
         // The only admissible difference is the changed integral increment of this sample.
         let allowed = match disc {
-            Discretization::ForwardEuler => 0.0,
+            PidDiscretization::ForwardEuler => 0.0,
             _ => (ki2 - ki).abs() * h * (r - y).abs(),
         };
         let scale = 1e-9 * (1.0 + reference.abs() + after.abs());

@@ -76,7 +76,7 @@ pub use observer::Observer;
 pub use observer_controller::{ObserverController, TrackedOutput};
 
 pub use pid::{
-    AntiWindup, ContinuousCoefficients, DerivativeFilter, DiscreteCoefficients, Discretization,
+    AntiWindup, ContinuousCoefficients, DerivativeFilter, DiscreteCoefficients, PidDiscretization,
     Gains, ParallelGains, Pid, PidOptions, PidOutput, SeriesGains, StandardGains,
 };
 pub use sliding_mode::{

@@ -49,14 +49,18 @@
 //! `dt ≤ 0` is ignored: the state is kept and the previous output returned.
 //!
 //! # Transfer function
-//! [`Pid::transfer_function`] gives the feedback part (from `e` with `b = c = 1`):
+//! [`Pid::to_transfer_function`] (feature `std`) gives the feedback part C(s) (from `e` with
+//! `b = c = 1`) as a [`TransferFunction`](crate::TransferFunction), and
+//! [`Pid::continuous_coefficients`] its coefficient arrays (no allocation, also under
+//! `no_std`):
 //!
 //! ```text
 //! C(s) = ((Kp·Tf + Kd)·s² + (Kp + Ki·Tf)·s + Ki) / (Tf·s² + s)
 //! ```
 //!
-//! which is `(Kd·s² + Kp·s + Ki)/s` when `Tf = 0`; [`Pid::discrete_transfer_function`] gives
-//! `C(z)` of the chosen discretisation, whose difference equation the controller reproduces
+//! which is `(Kd·s² + Kp·s + Ki)/s` when `Tf = 0`; [`Pid::to_discrete_transfer_function`]
+//! and [`Pid::discrete_coefficients`] give `C(z)` of the chosen discretisation, whose
+//! difference equation the controller reproduces
 //! exactly while no limit is active.
 //!
 //! # Examples
@@ -458,7 +462,7 @@ impl<T: Float> Gains<T> {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum DerivativeFilter<T> {
-    /// No filter (`Tf = 0`); only valid with [`Discretization::BackwardEuler`].
+    /// No filter (`Tf = 0`); only valid with [`PidDiscretization::BackwardEuler`].
     None,
     /// `Tf = Td/N` with `Td = Kd/Kp`; `N` (typically 2–20) must be `> 0`.
     Ratio(T),
@@ -492,11 +496,11 @@ pub enum AntiWindup<T> {
 ///
 /// # Examples
 /// ```
-/// use kendali::control::Discretization;
-/// assert_eq!(Discretization::default(), Discretization::BackwardEuler);
+/// use kendali::control::PidDiscretization;
+/// assert_eq!(PidDiscretization::default(), PidDiscretization::BackwardEuler);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Discretization {
+pub enum PidDiscretization {
     /// `s → (z − 1)/h`; the derivative filter is stable only for `h < 2·Tf`.
     ForwardEuler,
     /// `s → (z − 1)/(h·z)`; stable for every `h`, works without a derivative filter.
@@ -530,8 +534,8 @@ pub struct PidOptions<T> {
     pub output_max: T,
     /// Anti-windup; default [`AntiWindup::Clamping`] (acts only when a limit is finite).
     pub anti_windup: AntiWindup<T>,
-    /// Discretization; default [`Discretization::BackwardEuler`].
-    pub discretization: Discretization,
+    /// PidDiscretization; default [`PidDiscretization::BackwardEuler`].
+    pub discretization: PidDiscretization,
 }
 
 impl<T: Float> Default for PidOptions<T> {
@@ -543,7 +547,7 @@ impl<T: Float> Default for PidOptions<T> {
             output_min: T::neg_infinity(),
             output_max: T::infinity(),
             anti_windup: AntiWindup::Clamping,
-            discretization: Discretization::BackwardEuler,
+            discretization: PidDiscretization::BackwardEuler,
         }
     }
 }
@@ -597,7 +601,7 @@ impl<T: Float> PidOutput<T> {
 /// use kendali::control::{ContinuousCoefficients, ParallelGains, Pid, PidOptions, DerivativeFilter};
 /// let options = PidOptions { derivative_filter: DerivativeFilter::None, ..PidOptions::default() };
 /// let pid = Pid::new(ParallelGains { kp: 2.0, ki: 3.0, kd: 1.0 }, options)?;
-/// let c: ContinuousCoefficients<f64> = pid.transfer_function();
+/// let c: ContinuousCoefficients<f64> = pid.continuous_coefficients();
 /// assert_eq!(c.numerator, [1.0, 2.0, 3.0]);
 /// assert_eq!(c.denominator, [0.0, 1.0, 0.0]);
 /// # Ok::<(), kendali::Error>(())
@@ -618,7 +622,7 @@ pub struct ContinuousCoefficients<T> {
 /// ```
 /// use kendali::control::{ParallelGains, Pid, PidOptions};
 /// let pid = Pid::new(ParallelGains { kp: 1.0_f64, ki: 2.0, kd: 0.0 }, PidOptions::default())?;
-/// let c = pid.discrete_transfer_function(0.1)?; // backward Euler: 1 + 0.2/(1 − z⁻¹)
+/// let c = pid.discrete_coefficients(0.1)?; // backward Euler: 1 + 0.2/(1 − z⁻¹)
 /// assert!((c.numerator[0] - 1.2).abs() < 1e-12 && (c.numerator[1] + 1.0).abs() < 1e-12);
 /// assert_eq!(c.denominator, [1.0, -1.0, 0.0]);
 /// # Ok::<(), kendali::Error>(())
@@ -719,10 +723,10 @@ impl<T: Float> Pid<T> {
     ///
     /// # Examples
     /// ```
-    /// use kendali::control::{DerivativeFilter, Discretization, Pid, PidOptions, ParallelGains};
+    /// use kendali::control::{DerivativeFilter, PidDiscretization, Pid, PidOptions, ParallelGains};
     /// let options = PidOptions {
     ///     derivative_filter: DerivativeFilter::None,
-    ///     discretization: Discretization::Tustin,
+    ///     discretization: PidDiscretization::Tustin,
     ///     ..PidOptions::default()
     /// };
     /// let err = Pid::new(ParallelGains { kp: 1.0, ki: 0.0, kd: 1.0 }, options).unwrap_err();
@@ -780,7 +784,7 @@ impl<T: Float> Pid<T> {
         let tf = filter_time_constant(gains, &o.derivative_filter)?;
         if gains.kd != T::zero()
             && tf == T::zero()
-            && o.discretization != Discretization::BackwardEuler
+            && o.discretization != PidDiscretization::BackwardEuler
         {
             return Err(Error::MethodNotApplicable {
                 method: "forward-Euler or Tustin derivative without filter",
@@ -830,9 +834,9 @@ impl<T: Float> Pid<T> {
             zero
         } else {
             match o.discretization {
-                Discretization::ForwardEuler => ((tf - h) * self.derivative + g.kd * dx) / tf,
-                Discretization::BackwardEuler => (tf * self.derivative + g.kd * dx) / (tf + h),
-                Discretization::Tustin => {
+                PidDiscretization::ForwardEuler => ((tf - h) * self.derivative + g.kd * dx) / tf,
+                PidDiscretization::BackwardEuler => (tf * self.derivative + g.kd * dx) / (tf + h),
+                PidDiscretization::Tustin => {
                     ((two * tf - h) * self.derivative + two * g.kd * dx) / (two * tf + h)
                 }
             }
@@ -841,9 +845,9 @@ impl<T: Float> Pid<T> {
         let (min, max) = (o.output_min, o.output_max);
         let winds = |v: T, inc: T| (v > max && inc > zero) || (v < min && inc < zero);
         let increment_now = match o.discretization {
-            Discretization::ForwardEuler => zero,
-            Discretization::BackwardEuler => g.ki * h * e,
-            Discretization::Tustin => g.ki * h * (e + self.previous_error) / two,
+            PidDiscretization::ForwardEuler => zero,
+            PidDiscretization::BackwardEuler => g.ki * h * e,
+            PidDiscretization::Tustin => g.ki * h * (e + self.previous_error) / two,
         };
         let mut i = self.integral + increment_now;
         let mut v = p + i + d;
@@ -853,7 +857,7 @@ impl<T: Float> Pid<T> {
         }
         let u = clamp(v, min, max);
         let mut next = i;
-        if o.discretization == Discretization::ForwardEuler {
+        if o.discretization == PidDiscretization::ForwardEuler {
             let inc = g.ki * h * e;
             if !(clamping && winds(v, inc)) {
                 next = next + inc;
@@ -921,8 +925,8 @@ impl<T: Float> Pid<T> {
     ///
     /// # Examples
     /// ```
-    /// use kendali::control::{ParallelGains, Pid, PidOptions, Discretization};
-    /// let options = PidOptions { discretization: Discretization::ForwardEuler, ..PidOptions::default() };
+    /// use kendali::control::{ParallelGains, Pid, PidOptions, PidDiscretization};
+    /// let options = PidOptions { discretization: PidDiscretization::ForwardEuler, ..PidOptions::default() };
     /// let mut pid = Pid::new(ParallelGains { kp: 1.0_f64, ki: 1.0, kd: 0.0 }, options)?;
     /// pid.update(1.0, 0.0, 0.1);
     /// let before = pid.update(1.0, 0.0, 0.1).output;
@@ -1006,8 +1010,9 @@ impl<T: Float> Pid<T> {
         self.integral
     }
 
-    /// The continuous `C(s)` of the feedback part (from `e` with `b = c = 1`), descending
-    /// powers: `((Kp·Tf + Kd)·s² + (Kp + Ki·Tf)·s + Ki) / (Tf·s² + s)`.
+    /// The coefficient arrays of the continuous `C(s)` of the feedback part (from `e` with
+    /// `b = c = 1`), descending powers (for a [`TransferFunction`](crate::TransferFunction),
+    /// `Pid::to_transfer_function` under feature `std`): `((Kp·Tf + Kd)·s² + (Kp + Ki·Tf)·s + Ki) / (Tf·s² + s)`.
     ///
     /// Derivation: `Kp + Ki/s + Kd·s/(Tf·s + 1)` over the common denominator `s·(Tf·s + 1)`.
     ///
@@ -1015,13 +1020,13 @@ impl<T: Float> Pid<T> {
     /// ```
     /// use kendali::control::{DerivativeFilter, ParallelGains, Pid, PidOptions};
     /// let o = PidOptions { derivative_filter: DerivativeFilter::TimeConstant(0.1), ..PidOptions::default() };
-    /// let c = Pid::new(ParallelGains { kp: 2.0_f64, ki: 3.0, kd: 1.0 }, o)?.transfer_function();
+    /// let c = Pid::new(ParallelGains { kp: 2.0_f64, ki: 3.0, kd: 1.0 }, o)?.continuous_coefficients();
     /// assert!((c.numerator[0] - 1.2).abs() < 1e-12 && (c.numerator[1] - 2.3).abs() < 1e-12);
     /// assert_eq!(c.denominator, [0.1, 1.0, 0.0]);
     /// # Ok::<(), kendali::Error>(())
     /// ```
     #[must_use]
-    pub fn transfer_function(&self) -> ContinuousCoefficients<T> {
+    pub fn continuous_coefficients(&self) -> ContinuousCoefficients<T> {
         let g = self.gains;
         let tf = self.filter_time_constant;
         ContinuousCoefficients {
@@ -1030,7 +1035,8 @@ impl<T: Float> Pid<T> {
         }
     }
 
-    /// The discrete `C(z)` of the chosen discretisation at sample time `h`.
+    /// The coefficient arrays of the discrete `C(z)` of the chosen discretisation at sample
+    /// time `h` (as a transfer function: `Pid::to_discrete_transfer_function`, feature `std`).
     ///
     /// With `I(z) = Ki·h·(g0 + g1·z⁻¹)/(1 − z⁻¹)` — `(g0, g1)` = (0, 1) forward Euler,
     /// (1, 0) backward Euler, (½, ½) Tustin — and `D(z) = (Kd/α)·(1 − z⁻¹)/(1 + p·z⁻¹)`
@@ -1049,13 +1055,13 @@ impl<T: Float> Pid<T> {
     ///
     /// # Examples
     /// ```
-    /// use kendali::control::{Discretization, ParallelGains, Pid, PidOptions};
-    /// let o = PidOptions { discretization: Discretization::Tustin, ..PidOptions::default() };
-    /// let c = Pid::new(ParallelGains { kp: 0.0_f64, ki: 1.0, kd: 0.0 }, o)?.discrete_transfer_function(0.2)?;
+    /// use kendali::control::{PidDiscretization, ParallelGains, Pid, PidOptions};
+    /// let o = PidOptions { discretization: PidDiscretization::Tustin, ..PidOptions::default() };
+    /// let c = Pid::new(ParallelGains { kp: 0.0_f64, ki: 1.0, kd: 0.0 }, o)?.discrete_coefficients(0.2)?;
     /// assert!((c.numerator[0] - 0.1).abs() < 1e-12 && (c.numerator[1] - 0.1).abs() < 1e-12);
     /// # Ok::<(), kendali::Error>(())
     /// ```
-    pub fn discrete_transfer_function(&self, sample_time: T) -> Result<DiscreteCoefficients<T>> {
+    pub fn discrete_coefficients(&self, sample_time: T) -> Result<DiscreteCoefficients<T>> {
         let h = sample_time;
         if !h.is_finite() || h <= T::zero() {
             return Err(invalid("sample_time", h, "must be finite and > 0"));
@@ -1067,17 +1073,17 @@ impl<T: Float> Pid<T> {
         let half: T = constant(0.5);
         let two: T = constant(2.0);
         let (g0, g1) = match self.options.discretization {
-            Discretization::ForwardEuler => (zero, one),
-            Discretization::BackwardEuler => (one, zero),
-            Discretization::Tustin => (half, half),
+            PidDiscretization::ForwardEuler => (zero, one),
+            PidDiscretization::BackwardEuler => (one, zero),
+            PidDiscretization::Tustin => (half, half),
         };
         let (p, kd_a) = if g.kd == zero {
             (zero, zero)
         } else {
             let (alpha, beta) = match self.options.discretization {
-                Discretization::ForwardEuler => (tf, h - tf),
-                Discretization::BackwardEuler => (tf + h, -tf),
-                Discretization::Tustin => (tf + h * half, h * half - tf),
+                PidDiscretization::ForwardEuler => (tf, h - tf),
+                PidDiscretization::BackwardEuler => (tf + h, -tf),
+                PidDiscretization::Tustin => (tf + h * half, h * half - tf),
             };
             (beta / alpha, g.kd / alpha)
         };
@@ -1113,7 +1119,7 @@ impl<T: Float> Controller<T> for Pid<T> {
 #[cfg(feature = "std")]
 impl Pid<f64> {
     /// The continuous controller C(s) from error to output as a [`TransferFunction`](crate::TransferFunction)
-    /// (set-point weights b = c = 1, no limits): see [`Pid::transfer_function`]. With the
+    /// (set-point weights b = c = 1, no limits): see [`Pid::continuous_coefficients`]. With the
     /// default options the derivative is filtered (`Tf = Td/10`), so C(s) is proper; only
     /// with [`DerivativeFilter::None`] and Kd ≠ 0 is it
     /// the ideal, improper (Kd·s² + Kp·s + Ki)/s.
@@ -1131,17 +1137,17 @@ impl Pid<f64> {
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn to_transfer_function(&self) -> Result<crate::TransferFunction> {
-        let c = self.transfer_function();
+        let c = self.continuous_coefficients();
         crate::TransferFunction::new(&c.numerator, &c.denominator)
     }
 
     /// The discrete controller C(z) at sample time `h` seconds, for the chosen discretisation:
-    /// see [`Pid::discrete_transfer_function`].
+    /// see [`Pid::discrete_coefficients`].
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] when `h` is not finite and positive.
     pub fn to_discrete_transfer_function(&self, h: f64) -> Result<crate::TransferFunction> {
-        let c = self.discrete_transfer_function(h)?;
+        let c = self.discrete_coefficients(h)?;
         crate::TransferFunction::new_discrete(&c.numerator, &c.denominator, h)
     }
 }

@@ -63,7 +63,7 @@ use crate::{Error, Result, StateSpace};
 pub mod dual;
 pub mod trim;
 
-pub use dual::{Dual, Scalar};
+pub use dual::{Dual, Scalar, ScalarConstant};
 pub use trim::{trim, TrimOptions, TrimPoint, TrimSpec};
 
 /// The most inputs an [`ModelOde`] (and the simulator) keeps on the stack.

@@ -49,6 +49,16 @@ pub struct TimeResponse {
 }
 
 impl TimeResponse {
+    /// A one-output response from its samples (`y.len() == t.len()`).
+    pub(crate) fn single_output(t: &[f64], y: Vec<f64>) -> Self {
+        debug_assert_eq!(t.len(), y.len());
+        Self {
+            t: t.to_vec(),
+            y: DMatrix::from_row_slice(1, y.len(), &y),
+            x: None,
+        }
+    }
+
     /// The sample times, seconds.
     #[must_use]
     pub fn t(&self) -> &[f64] {
