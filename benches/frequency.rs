@@ -61,7 +61,7 @@ pub fn ten_states() -> TransferFunction {
 
 fn bench(c: &mut Criterion) {
     let ls = loops();
-    let w = logspace(-2.0, 2.0, 1000);
+    let w = logspace(-2.0, 2.0, 1000).unwrap();
     let mut g = c.benchmark_group("margins");
     g.throughput(Throughput::Elements(ls.len() as u64));
     g.bench_function("all_100_loops", |b| {

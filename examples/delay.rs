@@ -17,7 +17,7 @@ fn main() -> Result<(), kendali::Error> {
             k * (1.0 - (-(t - l) / tau).exp())
         }
     };
-    let y = plant.step_response(&t)?;
+    let y = plant.step_response(&t)?.output(0);
     let worst = t
         .iter()
         .zip(&y)
@@ -34,7 +34,7 @@ fn main() -> Result<(), kendali::Error> {
     // A delay that is not a multiple of the grid: 0.255 s on a 0.1 s grid is still exact.
     let fractional = DelayedTransferFunction::fopdt(k, 0.255, tau)?;
     let coarse: Vec<f64> = (0..=10).map(|i| i as f64 * 0.1).collect();
-    let yf = fractional.step_response(&coarse)?;
+    let yf = fractional.step_response(&coarse)?.output(0);
     let exact_f = 1.0 - (-(0.5 - 0.255) / tau).exp();
     println!(
         "  L = 0.255 s on a 100 ms grid: y(0.5 s) = {:.12} (closed form {exact_f:.12})",

@@ -25,7 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|&t| if t >= 12.3 { 40.0 } else { 30.0 })
         .collect();
     let du: Vec<f64> = u.iter().map(|v| v - 30.0).collect();
-    let y = plant.forced_response(&t, &du)?;
+    let y = plant.forced_response(&t, &du)?.output(0);
     let mut noise = Pcg32::new(2024);
     let mut csv = String::from("# logger export\ntime_s;valve_pct;temp_C\n");
     for k in 0..t.len() {

@@ -35,7 +35,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let c = Pid::new(gains, PidOptions::default())?.to_transfer_function()?;
     let l = &c * &motor;
     let closed = l.feedback_unity()?;
-    let omega = logspace(-2.0, 3.0, 400); // rad/s
+    let omega = logspace(-2.0, 3.0, 400)?; // rad/s
     let cubic = TransferFunction::new(&[1.0], &[1.0, 3.0, 2.0, 0.0])?;
     // Up to K = 30, five times Ku = 6, so the axis crossing at ±j√2 is in view.
     let locus = root_locus(

@@ -22,7 +22,7 @@ fn main() -> Result<(), kendali::Error> {
         0.3,
     )?;
     let t: Vec<f64> = (0..=1500).map(|k| k as f64 * 0.01).collect();
-    let y = plant.step_response(&t)?; // a unit input step at t = 0, 10 ms samples
+    let y = plant.step_response(&t)?.output(0); // a unit input step at t = 0, 10 ms samples
     let test = StepTest::new(&t, &y, 1.0)?;
     println!("step test of 2 e^(-0.3s)/((s+1)(0.5s+1)(0.2s+1)), 0…15 s; FOPDT K e^(-Ls)/(Ts+1):");
     for id in [test.inflection_tangent()?, test.smith()?, test.area()?] {

@@ -136,11 +136,13 @@ fn delayed_response_equals_shifted_undelayed_response() {
     let base = DelayedTransferFunction::new(g.clone(), 0.0)
         .unwrap()
         .step_response(&t)
-        .unwrap();
+        .unwrap()
+        .output(0);
     let shifted = DelayedTransferFunction::new(g, 0.35)
         .unwrap()
         .step_response(&t)
-        .unwrap();
+        .unwrap()
+        .output(0);
     for k in 70..t.len() {
         assert!((shifted[k] - base[k - 70]).abs() < 1e-12, "k={k}");
     }
@@ -166,7 +168,7 @@ proptest! {
     #[test]
     fn fractional_delay_is_exact(l in 0.0f64..2.0, tc in 0.1f64..3.0) {
         let t: Vec<f64> = (0..=400).map(|k| k as f64 * 0.013).collect();
-        let y = DelayedTransferFunction::fopdt(1.0, l, tc).unwrap().step_response(&t).unwrap();
+        let y = DelayedTransferFunction::fopdt(1.0, l, tc).unwrap().step_response(&t).unwrap().output(0);
         for (ti, yi) in t.iter().zip(&y) {
             let exact = if *ti > l { 1.0 - (-(ti - l) / tc).exp() } else { 0.0 };
             prop_assert!((yi - exact).abs() < 1e-12);

@@ -160,7 +160,7 @@ fn delayed_closed_loop_step_matches_the_method_of_steps() {
     let (k, tau, t_c) = (0.8, 0.7, 1.3);
     let g = DelayedTransferFunction::fopdt(k, tau, t_c).unwrap();
     let t: Vec<f64> = (0..=2100).map(|i| i as f64 * 1e-3).collect();
-    let y = g.feedback_step_response(&t).unwrap();
+    let y = g.feedback_step_response(&t).unwrap().output(0);
     let y2 = k * (1.0 - (-tau / t_c).exp());
     let mut worst = 0.0f64;
     for (&ti, &yi) in t.iter().zip(&y) {
@@ -178,7 +178,7 @@ fn delayed_closed_loop_step_matches_the_method_of_steps() {
     assert!(worst < 1e-7, "worst {worst:e}");
     // and the long run settles at K/(1 + K)
     let t: Vec<f64> = (0..=4000).map(|i| i as f64 * 0.01).collect();
-    let y = g.feedback_step_response(&t).unwrap();
+    let y = g.feedback_step_response(&t).unwrap().output(0);
     assert!((y[4000] - k / (1.0 + k)).abs() < 1e-6);
     // Padé approximations of rising order, closed through a rational feedback, approach it
     // (slowly: a Padé all-pass is biproper, so its step jumps at t = 0)
@@ -204,7 +204,7 @@ fn delayed_closed_loop_with_feedthrough_and_bad_grids() {
     // y = 0.5, then 0.5·(1 − 0.5) = 0.25, then 0.5·(1 − 0.25) = 0.375, …
     let g = DelayedTransferFunction::new(TransferFunction::gain(0.5), 1.0).unwrap();
     let t: Vec<f64> = (0..=35).map(|i| i as f64 * 0.1).collect();
-    let y = g.feedback_step_response(&t).unwrap();
+    let y = g.feedback_step_response(&t).unwrap().output(0);
     assert!(y[5].abs() < 1e-12 && (y[15] - 0.5).abs() < 1e-12);
     assert!((y[25] - 0.25).abs() < 1e-12 && (y[35] - 0.375).abs() < 1e-12);
     // a horizon that would need too many internal steps is refused, not allocated

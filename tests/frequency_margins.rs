@@ -99,7 +99,7 @@ fn bode_matches_python_control() {
         // Continuity of the unwrapped phase on a fine grid (the fixture grid is too coarse for
         // the lightly damped pairs of some systems, e.g. rss_seed47 with ζ ≈ 0.02).
         let top = w.last().unwrap().log10();
-        let fine = kendali::frequency::logspace(-2.0, top, 20000);
+        let fine = kendali::frequency::logspace(-2.0, top, 20000).unwrap();
         let bf = bode(&g, &fine).unwrap();
         let jump = bf
             .phase_deg

@@ -168,7 +168,7 @@ fn skew_one_is_the_inverse_peak_sensitivity() {
         let ms = max_sensitivity(l).unwrap().ms;
         let dm = disk_margin(l, 1.0).unwrap();
         assert!(rel(dm.alpha, 1.0 / ms) < CLOSED, "{l}: {dm:?} vs Ms = {ms}");
-        let t_peak = logspace(-3.0, 3.0, 20_001)
+        let t_peak = logspace(-3.0, 3.0, 20_001).unwrap()
             .iter()
             .map(|&w| {
                 let v = l.freq_response(w);
@@ -403,7 +403,7 @@ proptest! {
         prop_assert!(dm.alpha > 0.0);
         let at_peak = dm.alpha * shifted_sensitivity(&l, skew, dm.frequency);
         prop_assert!(rel(at_peak, 1.0) < 1e-8, "{l}: {dm:?}, α·|S + c| = {at_peak}");
-        let grid_peak = logspace(-3.0, 3.0, 3000)
+        let grid_peak = logspace(-3.0, 3.0, 3000).unwrap()
             .iter()
             .map(|&w| shifted_sensitivity(&l, skew, w))
             .fold(0.0, f64::max);

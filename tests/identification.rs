@@ -29,7 +29,8 @@ fn true_fopdt_is_recovered_by_every_method() {
     let y = DelayedTransferFunction::fopdt(k, l, tc)
         .unwrap()
         .step_response(&t)
-        .unwrap();
+        .unwrap()
+        .output(0);
     let test = StepTest::new(&t, &y, 1.0).unwrap();
     for id in [test.smith().unwrap(), test.two_point(0.1, 0.9).unwrap()] {
         assert!((id.model.gain - k).abs() < tol::EXACT_METHOD * k, "{id:?}");
@@ -299,6 +300,7 @@ fn offset_and_negative_steps() {
     let y: Vec<f64> = g
         .step_response(&t)
         .unwrap()
+        .output(0)
         .iter()
         .map(|v| 3.0 - 2.0 * v)
         .collect();
@@ -312,7 +314,7 @@ proptest! {
     #[test]
     fn random_fopdt_is_recovered(k in 0.1f64..10.0, l in 0.05f64..3.0, tc in 0.1f64..5.0) {
         let t = grid(l + 20.0 * tc, 6001);
-        let y = DelayedTransferFunction::fopdt(k, l, tc).unwrap().step_response(&t).unwrap();
+        let y = DelayedTransferFunction::fopdt(k, l, tc).unwrap().step_response(&t).unwrap().output(0);
         let test = StepTest::new(&t, &y, 1.0).unwrap();
         let h = t[1];
         for id in [test.smith().unwrap(), test.two_point(0.2, 0.7).unwrap()] {
@@ -409,7 +411,7 @@ fn fits_from_any_input_record() {
     }
     .to_model()
     .unwrap();
-    let y = g.forced_response(&t, &u).unwrap();
+    let y = g.forced_response(&t, &u).unwrap().output(0);
     let data = ProcessData::new(&t, &u, &y).unwrap();
     let s = data.fit_sopdt(&FitOptions::default()).unwrap();
     assert!((s.model.gain - 2.0).abs() < 1e-5, "{s:?}");
@@ -436,7 +438,7 @@ fn fits_from_any_input_record() {
         .enumerate()
         .map(|(k, v)| if k < 40 { 0.0 } else { v - 0.5 })
         .collect();
-    let y2 = truth.to_model().unwrap().forced_response(&t, &u2).unwrap();
+    let y2 = truth.to_model().unwrap().forced_response(&t, &u2).unwrap().output(0);
     let il = ProcessData::new(&t, &u2, &y2)
         .unwrap()
         .fit_integrator_lag(&FitOptions::default())
@@ -742,7 +744,7 @@ fn second_order_damping_form_fits() {
         .iter()
         .map(|&t| if t >= 3.0 { 2.0 } else { 0.0 })
         .collect();
-    let y = truth.to_model().unwrap().forced_response(&t, &u).unwrap();
+    let y = truth.to_model().unwrap().forced_response(&t, &u).unwrap().output(0);
     let f = ProcessData::new(&t, &u, &y)
         .unwrap()
         .fit_second_order(&FitOptions::default())
@@ -815,6 +817,7 @@ fn fitted_models_feed_the_tuning_rules() {
     let y: Vec<f64> = truth
         .forced_response(&t, &u)
         .unwrap()
+        .output(0)
         .iter()
         .zip(noise(31, t.len(), 0.01))
         .map(|(a, b)| a + b)
@@ -861,7 +864,7 @@ proptest! {
         let span = 1.0 + l + 12.0 * (zeta / wn + 1.0 / (zeta * wn)).min(60.0);
         let t = grid(span, 1500);
         let u: Vec<f64> = t.iter().map(|&t| if t >= 1.0 { 1.0 } else { 0.0 }).collect();
-        let y = truth.to_model().unwrap().forced_response(&t, &u).unwrap();
+        let y = truth.to_model().unwrap().forced_response(&t, &u).unwrap().output(0);
         let f = ProcessData::new(&t, &u, &y).unwrap()
             .fit_second_order(&FitOptions::default()).unwrap();
         prop_assert!(f.fit_percent > 99.99, "{:?}", f);

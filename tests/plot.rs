@@ -68,7 +68,7 @@ fn polylines(svg: &str) -> Vec<usize> {
 #[test]
 fn bode_chart_holds_both_panels() {
     let g = TransferFunction::new(&[1.0], &[1.0, 0.4, 1.0, 0.0]).unwrap();
-    let w = logspace(-2.0, 2.0, 400);
+    let w = logspace(-2.0, 2.0, 400).unwrap();
     let svg = bode_svg(&g, &w).unwrap();
     assert_well_formed(&svg);
     let lines = polylines(&svg);
@@ -83,7 +83,7 @@ fn bode_chart_holds_both_panels() {
 #[test]
 fn nyquist_root_locus_pole_zero_and_time_charts() {
     let g = TransferFunction::new(&[2.0], &[1.0, 3.0, 3.0, 1.0]).unwrap();
-    let svg = nyquist_svg(&g, &logspace(-2.0, 2.0, 300)).unwrap();
+    let svg = nyquist_svg(&g, &logspace(-2.0, 2.0, 300).unwrap()).unwrap();
     assert_well_formed(&svg);
     // G(jω) solid (the mirror and the unit circle are dashed: many short pieces)
     assert_eq!(polylines(&svg).iter().filter(|&&n| n >= 50).count(), 1);
@@ -215,7 +215,7 @@ fn sigma_chart_marks_the_hinf_peak() {
     .unwrap();
     let peak = 10.0 / (2.0 * z * (1.0 - z * z).sqrt());
     let peak_w = (1.0 - 2.0 * z * z).sqrt();
-    let w = logspace(-2.0, 2.0, 400);
+    let w = logspace(-2.0, 2.0, 400).unwrap();
     let svg = sigma_svg(&g, &w).unwrap();
     assert_well_formed(&svg);
     let series = polyline_points(&svg, w.len());
@@ -343,7 +343,7 @@ fn assert_legend_clear(svg: &str, min_points: usize) {
 #[test]
 fn every_chart_has_a_title_axis_labels_and_readable_text() {
     let g = TransferFunction::new(&[4.0], &[1.0, 3.0, 3.0, 1.0]).unwrap();
-    let w = logspace(-2.0, 2.0, 300);
+    let w = logspace(-2.0, 2.0, 300).unwrap();
     let rl = root_locus(&g, &RootLocusOptions::default()).unwrap();
     let t: Vec<f64> = (0..=1000).map(|k| f64::from(k) * 0.02).collect();
     let y = g
@@ -418,7 +418,7 @@ fn every_chart_has_a_title_axis_labels_and_readable_text() {
 fn bode_marks_the_margins_and_crossovers() {
     let g = TransferFunction::new(&[4.0], &[1.0, 3.0, 3.0, 1.0]).unwrap();
     let m = margins(&g).unwrap();
-    let w = logspace(-2.0, 2.0, 400);
+    let w = logspace(-2.0, 2.0, 400).unwrap();
     let svg = bode_svg(&g, &w).unwrap();
     assert!(svg.contains(&format!("GM = {:.1} dB", m.gain_margin_db)));
     assert!(svg.contains(&format!("PM = {:.1}°", m.phase_margin_deg)));
@@ -458,7 +458,7 @@ fn bode_marks_the_margins_and_crossovers() {
 fn nyquist_marks_the_critical_point_on_equal_scales() {
     // A loop with an integrator: G(j0) is infinite, the view stays on the critical region.
     let g = TransferFunction::new(&[2.0], &[1.0, 2.0, 1.0, 0.0]).unwrap();
-    let w = logspace(-3.0, 2.0, 600);
+    let w = logspace(-3.0, 2.0, 600).unwrap();
     let svg = nyquist_svg(&g, &w).unwrap();
     assert_well_formed(&svg);
     assert!(has_text(&svg, "critical point −1") && has_text(&svg, "unit circle"));
@@ -624,7 +624,7 @@ fn degenerate_input_is_an_error_or_a_drawing() {
         ));
     }
     let g = TransferFunction::new(&[1.0], &[1.0, 1.0]).unwrap();
-    let w = logspace(-1.0, 1.0, 50);
+    let w = logspace(-1.0, 1.0, 50).unwrap();
     assert!(bode_svg_with(&g, &w, &PlotOptions::new().x_range(-1.0, 1.0)).is_err());
     assert!(bode_svg(&g, &[1.0]).is_err());
     // The smallest chart with a long legend outside it, and huge fonts: drawn or refused.

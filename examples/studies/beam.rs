@@ -1052,7 +1052,7 @@ pub fn run(out: &Path) -> Result<Report, Box<dyn Error>> {
             .y_label("Beam angle θ (rad)"),
     )?;
     r.write_file(out, "closed_loop_steps.svg", &svg)?;
-    let omega = logspace(-3.0, 2.0, 400);
+    let omega = logspace(-3.0, 2.0, 400)?;
     r.write_file(
         out,
         "bode_loop_study_gains.svg",

@@ -347,7 +347,7 @@ fn transfer_functions(r: &mut Report, p: &RotaryPendulum, out: &Path) -> Res<()>
     r.paragraph(format!(
         "Transfer functions (from a…f):\n\nα/Vm =\n{alpha}\n\nθ/Vm (derived, = linearisation) =\n{theta}\n\nθ/Vm (as printed, wrong denominator) =\n{theta_pub}"
     ));
-    let w = logspace(-2.0, 3.0, 600);
+    let w = logspace(-2.0, 3.0, 600)?;
     let titled = |t: &str| PlotOptions::new().title(t);
     r.write_file(
         out,
@@ -481,7 +481,7 @@ fn frequency(r: &mut Report, p: &RotaryPendulum, out: &Path) -> Res<()> {
         2,
         "",
     );
-    let (w_peak, peak) = logspace(-3.0, 3.0, 6001)
+    let (w_peak, peak) = logspace(-3.0, 3.0, 6001)?
         .iter()
         .map(|&w| (w, alpha.freq_response(w).norm()))
         .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
@@ -601,7 +601,7 @@ fn frequency(r: &mut Report, p: &RotaryPendulum, out: &Path) -> Res<()> {
         ),
         "verdict right, reason wrong: PM 75.8° > 0 and still unstable, the Nyquist count decides",
     );
-    let w = logspace(-2.0, 3.0, 600);
+    let w = logspace(-2.0, 3.0, 600)?;
     let o = PlotOptions::new().title("Pendulum: Nyquist diagram of α/Vm");
     r.write_file(out, "nyquist_alpha.svg", &nyquist_svg_with(&alpha, &w, &o)?)?;
     Ok(())
@@ -919,7 +919,7 @@ fn autotuned(r: &mut Report, p: &RotaryPendulum, out: &Path) -> Res<()> {
         "nyquist_alpha_autotuned_pid.svg",
         &nyquist_svg_with(
             &l,
-            &logspace(-2.0, 4.0, 800),
+            &logspace(-2.0, 4.0, 800)?,
             &PlotOptions::new().title("Pendulum: α loop with the autotuned PID, Nyquist diagram"),
         )?,
     )?;

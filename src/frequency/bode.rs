@@ -25,22 +25,24 @@ use num_complex::Complex64;
 use crate::polynomial::robust_roots;
 use crate::{Error, Result, TransferFunction};
 
-/// `n` points from 10^`start` to 10^`stop`, equally spaced in log₁₀ (numpy's `logspace`).
+/// `n` points from 10^`start` to 10^`stop`, equally spaced in log₁₀ (numpy's `logspace`);
+/// the frequency counterpart of [`response::linspace`](crate::response::linspace), with the
+/// same checks.
 ///
-/// # Panics
-/// If `n < 2`.
+/// # Errors
+/// [`Error::NonFinite`] for non-finite exponents, [`Error::InvalidParameter`] for `n < 2` or
+/// `stop ≤ start`, [`Error::TooLarge`] for `n` above
+/// [`MAX_GRID_POINTS`](crate::response::MAX_GRID_POINTS).
 ///
 /// ```
-/// let w = kendali::frequency::logspace(-1.0, 1.0, 3);
+/// let w = kendali::frequency::logspace(-1.0, 1.0, 3)?;
 /// assert!((w[0] - 0.1).abs() < 1e-15 && (w[1] - 1.0).abs() < 1e-15 && (w[2] - 10.0).abs() < 1e-13);
+/// assert!(kendali::frequency::logspace(0.0, 1.0, 1).is_err());
+/// # Ok::<(), kendali::Error>(())
 /// ```
-#[must_use]
-#[track_caller]
-pub fn logspace(start: f64, stop: f64, n: usize) -> Vec<f64> {
-    assert!(n >= 2, "logspace needs at least two points");
-    (0..n)
-        .map(|i| 10f64.powf(start + (stop - start) * i as f64 / (n - 1) as f64))
-        .collect()
+pub fn logspace(start: f64, stop: f64, n: usize) -> Result<Vec<f64>> {
+    let exponents = crate::response::linspace(start, stop, n)?;
+    Ok(exponents.into_iter().map(|e| 10f64.powf(e)).collect())
 }
 
 /// G(jω) (or G(e^{jωTs})) at each frequency — the Nyquist plot's points.
@@ -87,7 +89,7 @@ pub struct Bode {
 /// use kendali::{TransferFunction, frequency::{bode, logspace}};
 /// // 1/(s (s + 1)²): phase from −90° down to −270°, never wrapped to +90°.
 /// let g = TransferFunction::new(&[1.0], &[1.0, 2.0, 1.0, 0.0])?;
-/// let b = bode(&g, &logspace(-3.0, 3.0, 200))?;
+/// let b = bode(&g, &logspace(-3.0, 3.0, 200)?)?;
 /// assert!((b.phase_deg[0] + 90.0).abs() < 0.2);
 /// assert!((b.phase_deg[199] + 270.0).abs() < 0.2);
 /// assert!(b.phase_deg.windows(2).all(|w| (w[1] - w[0]).abs() < 10.0));

@@ -24,7 +24,7 @@
 //! ```
 //! use kendali::{TransferFunction, frequency::logspace, plot::{bode_svg_with, PlotOptions}};
 //! let g = TransferFunction::new(&[1.0], &[1.0, 2.0, 1.0])?;
-//! let svg = bode_svg_with(&g, &logspace(-2.0, 2.0, 200), &PlotOptions::new().title("Lag"))?;
+//! let svg = bode_svg_with(&g, &logspace(-2.0, 2.0, 200)?, &PlotOptions::new().title("Lag"))?;
 //! assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("Lag"));
 //! # Ok::<(), kendali::Error>(())
 //! ```
@@ -319,7 +319,7 @@ pub const SIGMA_FLOOR_DB: f64 = 120.0;
 /// ```
 /// use kendali::{TransferFunction, frequency::logspace, plot::bode_svg};
 /// let l = TransferFunction::new(&[4.0], &[1.0, 3.0, 3.0, 1.0])?; // 4/(s + 1)³
-/// let svg = bode_svg(&l, &logspace(-2.0, 2.0, 400))?;
+/// let svg = bode_svg(&l, &logspace(-2.0, 2.0, 400)?)?;
 /// assert!(svg.contains("GM = 6.0 dB") && svg.contains("PM = 27.1°"));
 /// # Ok::<(), kendali::Error>(())
 /// ```
@@ -346,7 +346,7 @@ pub fn bode_svg(g: &TransferFunction, omega: &[f64]) -> Result<String> {
 /// use kendali::{TransferFunction, frequency::logspace, plot::{bode_svg_with, PlotOptions}};
 /// let g = TransferFunction::new(&[1.0], &[1.0, 1.0])?;
 /// let o = PlotOptions::new().title("First-order lag").x_range(0.1, 10.0);
-/// let svg = bode_svg_with(&g, &logspace(-2.0, 2.0, 200), &o)?;
+/// let svg = bode_svg_with(&g, &logspace(-2.0, 2.0, 200)?, &o)?;
 /// assert!(svg.contains("First-order lag") && svg.contains("Phase (deg)"));
 /// # Ok::<(), kendali::Error>(())
 /// ```
@@ -516,7 +516,7 @@ pub fn bode_svg_with(g: &TransferFunction, omega: &[f64], options: &PlotOptions)
 /// let g = StateSpace::new(dmatrix![-1.0, 0.0, 0.0; 0.0, 0.0, 1.0; 0.0, -1.0, -0.2],
 ///                         dmatrix![1.0, 0.0; 0.0, 0.0; 0.0, 10.0],
 ///                         dmatrix![1.0, 0.0, 0.0; 0.0, 1.0, 0.0], dmatrix![0.0, 0.0; 0.0, 0.0])?;
-/// let svg = sigma_svg(&g, &logspace(-2.0, 2.0, 400))?;
+/// let svg = sigma_svg(&g, &logspace(-2.0, 2.0, 400)?)?;
 /// assert!(svg.contains("σ1") && svg.contains("σ2") && svg.contains("H∞ = 34.0"));
 /// # Ok::<(), kendali::Error>(())
 /// ```
@@ -544,7 +544,7 @@ pub fn sigma_svg(sys: &StateSpace, omega: &[f64]) -> Result<String> {
 /// use nalgebra::dmatrix;
 /// let g = StateSpace::new(dmatrix![-1.0], dmatrix![1.0, 1.0], dmatrix![1.0; 2.0],
 ///                         dmatrix![0.0, 0.0; 0.0, 0.0])?;
-/// let svg = sigma_svg_with(&g, &logspace(-2.0, 2.0, 100), &PlotOptions::new().title("Plant"))?;
+/// let svg = sigma_svg_with(&g, &logspace(-2.0, 2.0, 100)?, &PlotOptions::new().title("Plant"))?;
 /// assert!(svg.contains("Plant") && svg.contains("Singular values (dB)"));
 /// # Ok::<(), kendali::Error>(())
 /// ```
@@ -652,7 +652,7 @@ pub fn sigma_svg_with(sys: &StateSpace, omega: &[f64], options: &PlotOptions) ->
 /// ```
 /// use kendali::{TransferFunction, frequency::logspace, plot::nyquist_svg};
 /// let g = TransferFunction::new(&[2.0], &[1.0, 3.0, 3.0, 1.0])?;
-/// let svg = nyquist_svg(&g, &logspace(-2.0, 2.0, 300))?;
+/// let svg = nyquist_svg(&g, &logspace(-2.0, 2.0, 300)?)?;
 /// assert!(svg.contains("G(jω), ω ≥ 0") && svg.contains("G(−jω)") && svg.contains("−1"));
 /// # Ok::<(), kendali::Error>(())
 /// ```
@@ -682,7 +682,7 @@ pub const NYQUIST_VIEW_RADIUS: f64 = 4.0;
 /// ```
 /// use kendali::{TransferFunction, frequency::logspace, plot::{nyquist_svg_with, PlotOptions}};
 /// let l = TransferFunction::new(&[1.0], &[1.0, 1.0, 0.0])?; // 1/(s(s + 1)): G(j0) = ∞
-/// let svg = nyquist_svg_with(&l, &logspace(-3.0, 2.0, 400), &PlotOptions::new().title("Loop"))?;
+/// let svg = nyquist_svg_with(&l, &logspace(-3.0, 2.0, 400)?, &PlotOptions::new().title("Loop"))?;
 /// assert!(svg.contains("Loop") && svg.contains("unit circle"));
 /// # Ok::<(), kendali::Error>(())
 /// ```
