@@ -186,10 +186,10 @@ fn split_delay(delay: f64, ts: f64) -> Result<(usize, f64)> {
     }
     let ratio = delay / ts;
     let nearest = ratio.round();
-    let whole = if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
-        nearest
+    let (whole, fraction) = if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
+        (nearest, 0.0)
     } else {
-        ratio.floor()
+        (ratio.floor(), (ratio - ratio.floor()).clamp(0.0, 1.0 - f64::EPSILON))
     };
     if whole > MAX_DELAY_SAMPLES as f64 {
         return Err(Error::TooLarge {
@@ -202,7 +202,7 @@ fn split_delay(delay: f64, ts: f64) -> Result<(usize, f64)> {
             limit: MAX_DELAY_SAMPLES,
         });
     }
-    Ok((whole as usize, (ratio - whole).clamp(0.0, 1.0 - f64::EPSILON)))
+    Ok((whole as usize, fraction))
 }
 
 /// A scalar signal of time: set points and disturbances.
