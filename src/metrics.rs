@@ -272,8 +272,9 @@ impl StepInfo {
             settling_time,
             settling_min,
             settling_max,
-            overshoot: 100.0 * (rmax - 1.0).max(0.0),
-            undershoot: 100.0 * (-rmin).max(0.0),
+            // `+ 0.0` turns a −0 (from max(−0, 0)) into +0: never print "-0"
+            overshoot: 100.0 * (rmax - 1.0).max(0.0) + 0.0,
+            undershoot: 100.0 * (-rmin).max(0.0) + 0.0,
             peak,
             peak_time: t[kp] - t0,
             steady_state: yf,

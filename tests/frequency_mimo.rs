@@ -63,7 +63,7 @@ fn assert_unstable(dm: &DiskMargin, context: &str) {
     assert!(
         dm.alpha == 0.0
             && (dm.gain_min, dm.gain_max, dm.phase_margin_deg) == (u.gain_min, u.gain_max, 0.0)
-            && dm.frequency.is_nan(),
+            && dm.frequency.is_none(),
         "{context}: {dm:?}"
     );
 }
@@ -129,9 +129,9 @@ fn integrator_loop_closed_form() {
                 "σ = {skew}: {dm:?}"
             );
             if skew > 0.0 {
-                assert_eq!(dm.frequency, f64::INFINITY, "σ = {skew}");
+                assert_eq!(dm.frequency, Some(f64::INFINITY), "σ = {skew}");
             } else {
-                assert_eq!(dm.frequency, 0.0, "σ = {skew}");
+                assert_eq!(dm.frequency, Some(0.0), "σ = {skew}");
             }
         }
     }
@@ -195,11 +195,11 @@ fn published_siso_example() {
     assert!((dm.alpha - 0.46).abs() < 5e-3, "{dm:?}");
     assert!((dm.gain_min - 0.63).abs() < 5e-3 && (dm.gain_max - 1.59).abs() < 5e-3);
     assert!((dm.phase_margin_deg - 25.8).abs() < 0.05);
-    assert!((dm.frequency - 1.955).abs() < 1e-3);
+    assert!((dm.frequency.unwrap() - 1.955).abs() < 1e-3);
     assert!(rel(dm.gain_min * dm.gain_max, 1.0) < 1e-12); // balanced: γ_min = 1/γ_max
     assert!(rel(dm.gain_max_db, -dm.gain_min_db) < 1e-12);
     // α·|S − ½| = 1 at the reported frequency, and nowhere larger.
-    assert!(rel(dm.alpha * shifted_sensitivity(&l, 0.0, dm.frequency), 1.0) < CLOSED);
+    assert!(rel(dm.alpha * shifted_sensitivity(&l, 0.0, dm.frequency.unwrap()), 1.0) < CLOSED);
     let classical = margins(&l).unwrap();
     assert!(rel(classical.gain_margin, 3.6) < 1e-12);
     assert!((classical.phase_margin_deg - 29.1).abs() < 0.05);
@@ -272,7 +272,7 @@ fn discrete_loop_against_a_sweep() {
     assert!(l.feedback_unity().unwrap().is_stable().unwrap());
     for &skew in &[0.0, 0.5, -0.5] {
         let dm = disk_margin(&l, skew).unwrap();
-        assert!(dm.frequency >= 0.0 && dm.frequency <= core::f64::consts::PI / ts + 1e-12);
+        assert!(dm.frequency.unwrap() >= 0.0 && dm.frequency.unwrap() <= core::f64::consts::PI / ts + 1e-12);
         let wn = core::f64::consts::PI / ts;
         let peak = (0..=200_000)
             .map(|i| shifted_sensitivity(&l, skew, wn * f64::from(i) / 200_000.0))
@@ -283,7 +283,7 @@ fn discrete_loop_against_a_sweep() {
             rel(dm.alpha * peak, 1.0) < 1e-7,
             "σ = {skew}: {dm:?} vs {peak}"
         );
-        assert!(rel(dm.alpha * shifted_sensitivity(&l, skew, dm.frequency), 1.0) < CLOSED);
+        assert!(rel(dm.alpha * shifted_sensitivity(&l, skew, dm.frequency.unwrap()), 1.0) < CLOSED);
         check_against_classical(&l, &dm);
     }
 }
@@ -401,7 +401,7 @@ proptest! {
         prop_assume!(l.feedback_unity().unwrap().is_stable().unwrap());
         let dm = disk_margin(&l, skew).unwrap();
         prop_assert!(dm.alpha > 0.0);
-        let at_peak = dm.alpha * shifted_sensitivity(&l, skew, dm.frequency);
+        let at_peak = dm.alpha * shifted_sensitivity(&l, skew, dm.frequency.unwrap());
         prop_assert!(rel(at_peak, 1.0) < 1e-8, "{l}: {dm:?}, α·|S + c| = {at_peak}");
         let grid_peak = logspace(-3.0, 3.0, 3000).unwrap()
             .iter()
@@ -466,7 +466,7 @@ fn diagonal_loops_give_the_siso_margins() {
             );
             let d = disk_margin(l, 0.0).unwrap();
             assert!(rel(lm[i].disk.alpha, d.alpha) < 1e-8, "{side:?} {i}");
-            assert!(rel(lm[i].disk.frequency, d.frequency) < 1e-5);
+            assert!(rel(lm[i].disk.frequency.unwrap(), d.frequency.unwrap()) < 1e-5);
         }
         // The multiloop bound of a decoupled loop is the worse of the two channels.
         let mm = multiloop_disk_margin_bound(&g, &k, side, 0.0).unwrap();
@@ -532,7 +532,7 @@ fn spinning_satellite() {
         let alpha = 2.0 * ((a * a + 1.0f64).sqrt() - a);
         assert!(rel(mm.alpha, alpha) < CLOSED, "{mm:?}");
         assert!(
-            rel(mm.frequency, (a * a + 1.0f64).sqrt() - a) < 1e-6,
+            rel(mm.frequency.unwrap(), (a * a + 1.0f64).sqrt() - a) < 1e-6,
             "{mm:?}"
         );
         assert!((mm.gain_max - 1.105).abs() < 1e-3 && (mm.gain_min - 0.905).abs() < 1e-3);
@@ -575,7 +575,7 @@ fn matlab_diskmargin_example() {
     assert!(rel(lm[0].disk.alpha, 2.0) < CLOSED && rel(lm[1].disk.alpha, 2.0) < CLOSED);
     // L_1 = 1/(s + 20): |S − ½| = |s + 19|/(2|s + 21|) peaks at ∞, as MATLAB reports. L_2 =
     // 21/s makes S − ½ all-pass, so every frequency is a worst case (MATLAB reports 0).
-    assert_eq!(lm[0].disk.frequency, f64::INFINITY);
+    assert_eq!(lm[0].disk.frequency, Some(f64::INFINITY));
     assert!(rel(lm[0].loop_transfer.den().coeffs()[1], 20.0) < 1e-12);
     assert!(rel(lm[1].loop_transfer.num().coeffs()[0], 21.0) < 1e-12);
     assert_eq!(lm[1].loop_transfer.den().coeffs(), &[1.0, 0.0]);
@@ -603,7 +603,7 @@ fn discrete_mimo_loop() {
     let lm = loop_at_a_time_margins(&g, &k, LoopSide::Input).unwrap();
     for x in &lm {
         assert_eq!(x.loop_transfer.sample_time(), Some(ts));
-        assert!(x.disk.alpha > 0.0 && x.disk.frequency <= core::f64::consts::PI / ts + 1e-12);
+        assert!(x.disk.alpha > 0.0 && x.disk.frequency.unwrap() <= core::f64::consts::PI / ts + 1e-12);
         check_against_classical(&x.loop_transfer, &x.disk);
     }
     let mm = multiloop_disk_margin_bound(&g, &k, LoopSide::Input, 0.0).unwrap();

@@ -167,8 +167,9 @@ fn sweep_matches_the_transfer_function_path() {
         assert!((s.rise_time - info.rise_time).abs() < 1e-6);
         let plant = DelayedTransferFunction::new(motor.clone(), 0.0).unwrap();
         let ms = ms_fine(&plant, &d.gains, tf);
-        assert!((m.ms - ms).abs() < 1e-3 * ms, "{} vs {ms}", m.ms);
-        assert!(m.iae > 0.0);
+        let m_ms = m.ms.unwrap();
+        assert!((m_ms - ms).abs() < 1e-3 * ms, "{m_ms} vs {ms}");
+        assert!(m.iae.unwrap() > 0.0);
     }
 }
 

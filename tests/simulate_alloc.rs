@@ -58,6 +58,42 @@ fn run(duration: f64, integrator: Integrator) {
     assert!(r.x().last().expect("samples")[1].abs() < 0.1);
 }
 
+/// A PID loop on a transfer-function plant with 0.125 s of dead time (a fractional 12.5
+/// samples): the delay line is allocated before the loop.
+fn run_delayed(duration: f64) {
+    let g = kendali::DelayedTransferFunction::new(
+        kendali::TransferFunction::new(&[2.0], &[1.0, 3.0, 2.0]).expect("valid"),
+        0.125,
+    )
+    .expect("valid delay");
+    let mut pid = Pid::new(
+        ParallelGains {
+            kp: 1.0,
+            ki: 0.5,
+            kd: 0.1,
+        },
+        PidOptions::default(),
+    )
+    .expect("valid gains");
+    let options = SimulationOptions {
+        sample_time: 1e-3,
+        duration,
+        setpoint: vec![Signal::step(0.0, 1.0)],
+        input_disturbance: vec![Signal::Steps(vec![(0.5, 0.1)])],
+        ..Default::default()
+    };
+    let r = simulate(&g, &mut pid, [0.0; 2], &options).expect("the loop is stable");
+    assert!(r.y(0).last().expect("samples").is_finite());
+}
+
+#[test]
+fn delayed_transfer_function_loop_does_not_allocate() {
+    let short = allocations_during(|| run_delayed(1.0));
+    let long = allocations_during(|| run_delayed(10.0));
+    println!("delayed TF: {short} allocations for 1 000 samples, {long} for 10 000");
+    assert_eq!(short, long, "allocations inside the loop");
+}
+
 #[test]
 fn simulation_loop_does_not_allocate() {
     let dopri = || {

@@ -100,7 +100,7 @@ use crate::{Error, Result, StateSpace, TransferFunction};
 /// // L = 2/(s + 1): S − ½ = (s − 1)/(2(s + 3)) peaks at ∞ with ½, so α = 2 and every
 /// // positive gain, with ±90°, is tolerated.
 /// let dm = disk_margin(&TransferFunction::new(&[2.0], &[1.0, 1.0])?, 0.0)?;
-/// assert!((dm.alpha - 2.0).abs() < 1e-12 && dm.frequency == f64::INFINITY);
+/// assert!((dm.alpha - 2.0).abs() < 1e-12 && dm.frequency == Some(f64::INFINITY));
 /// assert_eq!(dm.gain_max, f64::INFINITY);
 /// assert!(dm.gain_min.abs() < 1e-12 && (dm.phase_margin_deg - 90.0).abs() < 1e-9);
 /// # Ok::<(), kendali::Error>(())
@@ -125,13 +125,15 @@ pub struct DiskMargin {
     /// value keeps the loop stable.
     pub phase_margin_deg: f64,
     /// The worst-case frequency ω₀ in rad/s, where `|S + (σ − 1)/2|` peaks (0 for dc, ∞ for
-    /// the high-frequency limit, ≤ π/Ts for a discrete loop, NaN for an unstable loop).
-    pub frequency: f64,
+    /// the high-frequency limit, ≤ π/Ts for a discrete loop); `None` for an unstable loop,
+    /// which has no worst-case frequency.
+    pub frequency: Option<f64>,
 }
 
 impl DiskMargin {
     /// The gain interval and phase margin of the disk D(α, σ), reported at `frequency`
-    /// (MATLAB's `dm2gm`; see the [module docs](self) for the formulas).
+    /// (MATLAB's `dm2gm`; see the [module docs](self) for the formulas). A NaN frequency is
+    /// stored as `None` (no worst-case frequency).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] unless α ≥ 0 (∞ allowed) and σ is finite.
@@ -173,11 +175,11 @@ impl DiskMargin {
             gain_min_db: 20.0 * gain_min.log10(),
             gain_max_db: 20.0 * gain_max.log10(),
             phase_margin_deg: phase_margin_deg(alpha, skew),
-            frequency,
+            frequency: (!frequency.is_nan()).then_some(frequency),
         })
     }
 
-    /// The margin of a loop that is not stable: α = 0, gains [1, 1] (0 dB), 0° and a NaN
+    /// The margin of a loop that is not stable: α = 0, gains [1, 1] (0 dB), 0° and no
     /// frequency.
     ///
     /// # Examples
@@ -187,7 +189,7 @@ impl DiskMargin {
     /// let dm = disk_margin(&l, 0.0)?;
     /// assert_eq!(dm.alpha, 0.0);
     /// assert_eq!((dm.gain_min, dm.gain_max, dm.phase_margin_deg), (1.0, 1.0, 0.0));
-    /// assert!(dm.frequency.is_nan() && DiskMargin::unstable(0.0).alpha == 0.0);
+    /// assert!(dm.frequency.is_none() && DiskMargin::unstable(0.0).alpha == 0.0);
     /// # Ok::<(), kendali::Error>(())
     /// ```
     #[must_use]
@@ -200,7 +202,7 @@ impl DiskMargin {
             gain_min_db: 0.0,
             gain_max_db: 0.0,
             phase_margin_deg: 0.0,
-            frequency: f64::NAN,
+            frequency: None,
         }
     }
 }

@@ -34,7 +34,7 @@
 //! let m = &sweep.evaluate(&designs)[0];
 //! let info = m.step.as_ref().unwrap();
 //! assert!(info.overshoot > 0.0 && info.settling_time.unwrap() < 5.0);
-//! assert!(m.iae > 0.0 && m.ms > 1.0);
+//! assert!(m.iae.unwrap() > 0.0 && m.ms.unwrap() > 1.0);
 //! # Ok::<(), kendali::Error>(())
 //! ```
 
@@ -82,7 +82,7 @@ pub struct SweepOptions {
     pub samples: usize,
     /// Options of the step metrics (`y_final` defaults to 1 when `Ki > 0`).
     pub step_info: StepInfoOptions,
-    /// Points of the Ms frequency grid (0 = skip Ms; reported as NaN).
+    /// Points of the Ms frequency grid (0 = skip Ms; reported as `None`).
     pub ms_points: usize,
 }
 
@@ -106,10 +106,11 @@ pub struct DesignMetrics {
     /// Step metrics, or why there are none (e.g. [`Error::NoSteadyState`] for an unstable or
     /// unsettled loop).
     pub step: Result<StepInfo>,
-    /// `∫|1 − y|dt` over the grid (`+∞` when the response diverges).
-    pub iae: f64,
-    /// Maximum sensitivity (NaN when `ms_points = 0`).
-    pub ms: f64,
+    /// `∫|1 − y|dt` over the grid (`+∞` when the response diverges); `None` when the
+    /// response could not be computed (`step` holds why).
+    pub iae: Option<f64>,
+    /// Maximum sensitivity; `None` when `ms_points = 0` (not computed).
+    pub ms: Option<f64>,
 }
 
 /// A plant prepared for evaluating many PID designs; see the [module documentation](self).
@@ -321,14 +322,14 @@ impl DesignSweep {
         match self.step_response_into(design, y) {
             Err(e) => DesignMetrics {
                 step: Err(e),
-                iae: f64::NAN,
+                iae: None,
                 ms,
             },
             Ok(false) => DesignMetrics {
                 step: Err(Error::NoSteadyState {
                     reason: "the closed loop diverges",
                 }),
-                iae: f64::INFINITY,
+                iae: Some(f64::INFINITY),
                 ms,
             },
             Ok(true) => {
@@ -361,16 +362,16 @@ impl DesignSweep {
                 };
                 DesignMetrics {
                     step,
-                    iae: 0.5 * self.h * iae,
+                    iae: Some(0.5 * self.h * iae),
                     ms,
                 }
             }
         }
     }
 
-    fn ms(&self, design: &PidDesign) -> f64 {
+    fn ms(&self, design: &PidDesign) -> Option<f64> {
         if self.omega.is_empty() {
-            return f64::NAN;
+            return None;
         }
         let g = design.gains;
         let tf = design.filter_time_constant;
@@ -394,7 +395,7 @@ impl DesignSweep {
         let lo = self.omega[kbest.saturating_sub(1)];
         let hi = self.omega[(kbest + 1).min(self.omega.len() - 1)];
         let refined = max_on_log_grid(|w| s_of(w, self.plant.freq_response(w)), lo, hi, 3, 25);
-        best.max(refined)
+        Some(best.max(refined))
     }
 
     /// Metrics of every design, in order, on the calling thread (one reused buffer).
