@@ -181,6 +181,7 @@
 
 pub mod error;
 pub use error::{Error, Result};
+pub(crate) mod format;
 
 #[cfg(feature = "std")]
 pub mod integrate;

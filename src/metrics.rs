@@ -643,22 +643,10 @@ impl IntegralCriteria {
     }
 }
 
-/// A number for a table: 6 significant digits, scientific notation outside 1e-4..1e6, and
-/// never "-0".
+/// A number for a table: the crate's rule (6 significant digits, scientific notation
+/// outside 1e-4..1e6, never "-0"; see `crate::format`).
 fn fmt_num(x: f64) -> String {
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    let a = x.abs();
-    if (1e-4..1e6).contains(&a) {
-        let digits = (5 - a.log10().floor() as i32).clamp(0, 10) as usize;
-        format!("{x:.digits$}")
-    } else {
-        format!("{x:.5e}")
-    }
+    crate::format::Num(x).to_string()
 }
 
 /// A MATLAB-`stepinfo`-like table, one metric per line (times in the time vector's units,

@@ -41,3 +41,42 @@ fn public_types_are_send_and_sync() {
         .unwrap();
     assert_eq!(v, 1.0);
 }
+
+/// The types issue 13's API half touched or added.
+#[test]
+fn issue_13_api_types_are_send_and_sync() {
+    use kendali::control::{ParallelGains, PidDiscretization, SeriesGains, StandardGains};
+    use kendali::frequency::DiskMargin;
+    use kendali::linearize::{Dual, LtiModel};
+    use kendali::simulate::SimulationResult;
+    use kendali::tuning::{
+        ControllerType, DesignEvaluation, DesignMetrics, FopdtParameters, ModelFit, OptimalTuning,
+        Tuning,
+    };
+    send_sync::<PidDiscretization>();
+    send_sync::<ParallelGains<f64>>();
+    send_sync::<StandardGains<f32>>();
+    send_sync::<SeriesGains<f64>>();
+    send_sync::<DiskMargin>();
+    send_sync::<Dual>();
+    send_sync::<LtiModel>();
+    send_sync::<SimulationResult<[f64; 2]>>();
+    send_sync::<SimulationResult<Vec<f64>>>();
+    send_sync::<ControllerType>();
+    send_sync::<Tuning>();
+    send_sync::<FopdtParameters>();
+    send_sync::<ModelFit<FopdtParameters>>();
+    send_sync::<DesignMetrics>();
+    send_sync::<DesignEvaluation>();
+    send_sync::<OptimalTuning>();
+    // the realisation simulate makes of an LTI plant crosses threads too
+    let g = kendali::TransferFunction::new(&[1.0], &[1.0, 1.0]).unwrap();
+    let states = std::thread::spawn(move || {
+        use kendali::simulate::Plant;
+        g.realize().map(|m| kendali::NumericModel::states(&*m))
+    })
+    .join()
+    .unwrap()
+    .unwrap();
+    assert_eq!(states, 1);
+}

@@ -1100,6 +1100,70 @@ impl<T: Float> Pid<T> {
     }
 }
 
+/// "Kp = 2.00000, Ki = 3.00000, Kd = 0.500000" (`Ki` in 1/s and `Kd` in s times the units
+/// of `Kp`; numbers by the crate's rule: 6 significant digits, scientific outside 1e-4..1e6).
+///
+/// # Examples
+/// ```
+/// use kendali::control::ParallelGains;
+/// let g = ParallelGains { kp: 2.0, ki: 3.0, kd: 0.5 };
+/// assert_eq!(g.to_string(), "Kp = 2.00000, Ki = 3.00000, Kd = 0.500000");
+/// ```
+impl<T: Float> core::fmt::Display for ParallelGains<T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "Kp = {}, Ki = {}, Kd = {}",
+            Num(to_f64(self.kp)),
+            Num(to_f64(self.ki)),
+            Num(to_f64(self.kd))
+        )
+    }
+}
+
+/// "Kp = 2.00000, Ti = 0.500000 s, Td = 0.100000 s" (`Ti = ∞` for no integral action).
+///
+/// # Examples
+/// ```
+/// use kendali::control::StandardGains;
+/// let g = StandardGains { kp: 2.0, ti: f64::INFINITY, td: 0.1 };
+/// assert_eq!(g.to_string(), "Kp = 2.00000, Ti = ∞ s, Td = 0.100000 s");
+/// ```
+impl<T: Float> core::fmt::Display for StandardGains<T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "Kp = {}, Ti = {} s, Td = {} s",
+            Num(to_f64(self.kp)),
+            Num(to_f64(self.ti)),
+            Num(to_f64(self.td))
+        )
+    }
+}
+
+/// "Kp' = 2.00000, Ti' = 0.500000 s, Td' = 0.100000 s" (primes: the series form's gains).
+///
+/// # Examples
+/// ```
+/// use kendali::control::SeriesGains;
+/// let g = SeriesGains { kp: 1.0, ti: 2.0, td: 0.5 };
+/// assert_eq!(g.to_string(), "Kp' = 1.00000, Ti' = 2.00000 s, Td' = 0.500000 s");
+/// ```
+impl<T: Float> core::fmt::Display for SeriesGains<T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "Kp' = {}, Ti' = {} s, Td' = {} s",
+            Num(to_f64(self.kp)),
+            Num(to_f64(self.ti)),
+            Num(to_f64(self.td))
+        )
+    }
+}
+
 /// `setpoint[0]`, `measurement[0]` → `output[0]`.
 ///
 /// # Panics

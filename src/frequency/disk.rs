@@ -207,6 +207,38 @@ impl DiskMargin {
     }
 }
 
+/// "disk margin α = 0.458093 (σ = 0): gains [0.626, 1.597] ([-4.07, 4.07] dB), ±25.6° at
+/// 1.955 rad/s" with every number by the crate's rule; "at no frequency (unstable loop)"
+/// when there is none.
+///
+/// ```
+/// use kendali::{TransferFunction, frequency::disk_margin};
+/// let l = TransferFunction::new(&[1.0], &[1.0, -1.0])?;
+/// let text = disk_margin(&l, 0.0)?.to_string();
+/// assert!(text.starts_with("disk margin α = 0 (σ = 0)") && text.ends_with("(unstable loop)"), "{text}");
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl core::fmt::Display for DiskMargin {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "disk margin α = {} (σ = {}): gains [{}, {}] ([{}, {}] dB), ±{}°",
+            Num(self.alpha),
+            Num(self.skew),
+            Num(self.gain_min),
+            Num(self.gain_max),
+            Num(self.gain_min_db),
+            Num(self.gain_max_db),
+            Num(self.phase_margin_deg)
+        )?;
+        match self.frequency {
+            Some(w) => write!(f, " at {} rad/s", Num(w)),
+            None => f.write_str(" at no frequency (unstable loop)"),
+        }
+    }
+}
+
 /// f(δ) = (1 + a·δ)/(1 − b·δ).
 fn disk_map(a: f64, b: f64, delta: f64) -> f64 {
     (1.0 + a * delta) / (1.0 - b * delta)

@@ -782,6 +782,97 @@ pub fn bandwidth_db<L: super::SisoLoop + ?Sized>(g: &L, drop_db: f64) -> Result<
     Ok(w.first().copied())
 }
 
+/// One line per kind of crossing, each crossing as "value at ω rad/s" (numbers by the crate's
+/// rule), "none" for an empty list:
+/// ```text
+/// gain margins:      6.02060 dB (2.00000) at 1.73205 rad/s
+/// phase margins:     none
+/// sensitivity peaks: |1 + L| = 0.500000 at 1.70000 rad/s
+/// real-axis points:  L = 4.00000 at 0 rad/s, L = -0.500000 at 1.73205 rad/s
+/// ```
+///
+/// ```
+/// use kendali::{TransferFunction, frequency::all_margins};
+/// let a = all_margins(&TransferFunction::new(&[4.0], &[1.0, 3.0, 3.0, 1.0])?)?;
+/// let text = a.to_string();
+/// assert!(text.starts_with("gain margins:      6.02060 dB (2.00000) at 1.73205 rad/s\n"), "{text}");
+/// assert_eq!(text.lines().count(), 4);
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl core::fmt::Display for AllMargins {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        fn list<T>(
+            f: &mut core::fmt::Formatter<'_>,
+            label: &str,
+            items: &[T],
+            one: impl Fn(&mut core::fmt::Formatter<'_>, &T) -> core::fmt::Result,
+        ) -> core::fmt::Result {
+            write!(f, "{label:<19}")?;
+            if items.is_empty() {
+                f.write_str("none")?;
+            }
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    f.write_str(", ")?;
+                }
+                one(f, item)?;
+            }
+            writeln!(f)
+        }
+        list(f, "gain margins:", &self.gain_margins, |f, g| {
+            write!(
+                f,
+                "{} dB ({}) at {} rad/s",
+                Num(g.gain_margin_db),
+                Num(g.gain_margin),
+                Num(g.frequency)
+            )
+        })?;
+        list(f, "phase margins:", &self.phase_margins, |f, p| {
+            write!(
+                f,
+                "{}° (delay margin {} s) at {} rad/s",
+                Num(p.phase_margin_deg),
+                Num(p.delay_margin),
+                Num(p.frequency)
+            )
+        })?;
+        list(f, "sensitivity peaks:", &self.sensitivity_peaks, |f, p| {
+            write!(
+                f,
+                "|1 + L| = {} at {} rad/s",
+                Num(p.distance),
+                Num(p.frequency)
+            )
+        })?;
+        list(f, "real-axis points:", &self.real_axis_crossings, |f, r| {
+            write!(f, "L = {} at {} rad/s", Num(r.value), Num(r.frequency))
+        })
+    }
+}
+
+/// "Ms 1.23456 (5.10000 dB) at 1.00000 rad/s".
+///
+/// ```
+/// use kendali::{TransferFunction, frequency::max_sensitivity};
+/// let m = max_sensitivity(&TransferFunction::new(&[4.0], &[1.0, 3.0, 3.0, 1.0])?)?;
+/// assert!(m.to_string().starts_with("Ms ") && m.to_string().ends_with(" rad/s"));
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl core::fmt::Display for MaxSensitivity {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "Ms {} ({} dB) at {} rad/s",
+            Num(self.ms),
+            Num(20.0 * self.ms.log10()),
+            Num(self.frequency)
+        )
+    }
+}
+
 /// "GM 6.02 dB (2.000) at 1.7321 rad/s, PM 45.00° at 1.0000 rad/s, DM 0.7854 s, SM 0.5000";
 /// a missing crossing prints as "∞ (no crossing)".
 ///

@@ -119,3 +119,37 @@ impl TransferFunction {
         Zpk::new(zeros.to_vec(), poles.to_vec(), k, ts)?.to_transfer_function()
     }
 }
+
+/// "gain 4, zeros [-1], poles [-2, -1 ± 2j]" (numbers by the crate's rule, conjugate pairs
+/// once as `a ± bj`), with ", Ts = 0.1 s" for a discrete model.
+///
+/// # Examples
+/// ```
+/// use kendali::TransferFunction;
+/// let z = TransferFunction::new(&[4.0, 4.0], &[1.0, 4.0, 13.0])?.zpk()?;
+/// assert_eq!(z.to_string(), "gain 4.00000, zeros [-1.00000], poles [-2.00000 ± 3.00000j]");
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl core::fmt::Display for Zpk {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::{Num, Roots};
+        let list = |v: &[Complex64]| {
+            if v.is_empty() {
+                String::new()
+            } else {
+                Roots(v).to_string()
+            }
+        };
+        write!(
+            f,
+            "gain {}, zeros [{}], poles [{}]",
+            Num(self.gain),
+            list(&self.zeros),
+            list(&self.poles)
+        )?;
+        if let Some(ts) = self.ts {
+            write!(f, ", Ts = {} s", Num(ts))?;
+        }
+        Ok(())
+    }
+}

@@ -115,7 +115,7 @@
 //! let t: Vec<f64> = (0..600).map(|k| k as f64 * 0.02).collect();
 //! // A pulse input, not a step: any recorded input will do.
 //! let u: Vec<f64> = t.iter().map(|&t| if (1.0..4.0).contains(&t) { 1.0 } else { 0.0 }).collect();
-//! let y = g.forced_response(&t, &u)?;
+//! let y = g.forced_response(&t, &u)?.output(0);
 //! let fit = ProcessData::new(&t, &u, &y)?.fit_fopdt(&FitOptions::default())?;
 //! assert!((fit.model.gain - 2.0).abs() < 1e-6 && (fit.model.dead_time - 0.7).abs() < 1e-6);
 //! assert!(fit.fit_percent > 99.99);
@@ -249,7 +249,7 @@ fn check_model(gain: f64, dead_time: f64, taus: &[f64]) -> Result<()> {
 /// use kendali::tuning::{FitOptions, StepTest};
 /// use kendali::delay::DelayedTransferFunction;
 /// let t: Vec<f64> = (0..500).map(|k| k as f64 * 0.05).collect();
-/// let y = DelayedTransferFunction::fopdt(1.5, 1.0, 2.0)?.step_response(&t)?;
+/// let y = DelayedTransferFunction::fopdt(1.5, 1.0, 2.0)?.step_response(&t)?.output(0);
 /// let fit = StepTest::new(&t, &y, 1.0)?.fit_fopdt(&FitOptions::default())?;
 /// assert!(fit.fit_percent > 99.99 && fit.residual_rms < 1e-6 && fit.iterations > 0);
 /// # Ok::<(), kendali::Error>(())
@@ -274,6 +274,33 @@ pub struct ModelFit<P> {
     pub samples: usize,
     /// Levenberg–Marquardt iterations made.
     pub iterations: usize,
+}
+
+/// "<model>: fit 99.9900 %, residual RMS 1.00000e-6 (500 samples, 7 iterations)".
+///
+/// # Examples
+/// ```
+/// use kendali::tuning::{FitOptions, StepTest};
+/// use kendali::delay::DelayedTransferFunction;
+/// let t: Vec<f64> = (0..500).map(|k| k as f64 * 0.05).collect();
+/// let y = DelayedTransferFunction::fopdt(1.5, 1.0, 2.0)?.step_response(&t)?.output(0);
+/// let text = StepTest::new(&t, &y, 1.0)?.fit_fopdt(&FitOptions::default())?.to_string();
+/// assert!(text.starts_with("K = 1.50000, L = 1.00000 s, T = 2.00000 s: fit "), "{text}");
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl<P: core::fmt::Display> core::fmt::Display for ModelFit<P> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "{}: fit {} %, residual RMS {} ({} samples, {} iterations)",
+            self.model,
+            Num(self.fit_percent),
+            Num(self.residual_rms),
+            self.samples,
+            self.iterations
+        )
+    }
 }
 
 /// A recorded input/output experiment `(t, u, y)` with any input; see the
@@ -382,7 +409,7 @@ impl<'a> ProcessData<'a> {
     /// let g = DelayedTransferFunction::new(TransferFunction::new(&[1.0], &[2.0, 3.0, 1.0])?, 0.5)?;
     /// let t: Vec<f64> = (0..1500).map(|k| k as f64 * 0.02).collect();
     /// let u: Vec<f64> = t.iter().map(|&t| if t >= 1.0 { 2.0 } else { 0.0 }).collect();
-    /// let y = g.forced_response(&t, &u)?;
+    /// let y = g.forced_response(&t, &u)?.output(0);
     /// let m = ProcessData::new(&t, &u, &y)?.fit_sopdt(&FitOptions::default())?.model;
     /// assert!((m.time_constant - 2.0).abs() < 1e-4 && (m.second_time_constant - 1.0).abs() < 1e-4);
     /// # Ok::<(), kendali::Error>(())
@@ -407,7 +434,7 @@ impl<'a> ProcessData<'a> {
     /// let truth = SecondOrderParameters { gain: 1.5, dead_time: 0.3, natural_frequency: 2.0, damping_ratio: 0.3 };
     /// let t: Vec<f64> = (0..1000).map(|k| k as f64 * 0.01).collect();
     /// let u: Vec<f64> = t.iter().map(|&t| if t >= 0.5 { 1.0 } else { 0.0 }).collect();
-    /// let y = truth.to_model()?.forced_response(&t, &u)?;
+    /// let y = truth.to_model()?.forced_response(&t, &u)?.output(0);
     /// let m = ProcessData::new(&t, &u, &y)?.fit_second_order(&FitOptions::default())?.model;
     /// assert!((m.damping_ratio - 0.3).abs() < 1e-6 && (m.natural_frequency - 2.0).abs() < 1e-6);
     /// # Ok::<(), kendali::Error>(())
@@ -433,7 +460,7 @@ impl<'a> ProcessData<'a> {
     /// use kendali::tuning::{FitOptions, ProcessData};
     /// let t: Vec<f64> = (0..400).map(|k| k as f64 * 0.05).collect();
     /// let u: Vec<f64> = t.iter().map(|&t| if (2.0..5.0).contains(&t) { 1.0 } else { 0.0 }).collect();
-    /// let y = DelayedTransferFunction::ipdt(0.4, 1.3)?.forced_response(&t, &u)?;
+    /// let y = DelayedTransferFunction::ipdt(0.4, 1.3)?.forced_response(&t, &u)?.output(0);
     /// let m = ProcessData::new(&t, &u, &y)?.fit_ipdt(&FitOptions::default())?.model;
     /// assert!((m.velocity_gain - 0.4).abs() < 1e-6 && (m.dead_time - 1.3).abs() < 1e-6);
     /// # Ok::<(), kendali::Error>(())
@@ -455,7 +482,7 @@ impl<'a> ProcessData<'a> {
     /// let truth = IntegratorLagParameters { velocity_gain: 0.5, dead_time: 0.4, time_constant: 1.2 };
     /// let t: Vec<f64> = (0..600).map(|k| k as f64 * 0.02).collect();
     /// let u: Vec<f64> = t.iter().map(|&t| if (1.0..3.0).contains(&t) { 1.0 } else { 0.0 }).collect();
-    /// let y = truth.to_model()?.forced_response(&t, &u)?;
+    /// let y = truth.to_model()?.forced_response(&t, &u)?.output(0);
     /// let m = ProcessData::new(&t, &u, &y)?.fit_integrator_lag(&FitOptions::default())?.model;
     /// assert!((m.time_constant - 1.2).abs() < 1e-5 && (m.dead_time - 0.4).abs() < 1e-5);
     /// # Ok::<(), kendali::Error>(())

@@ -52,7 +52,7 @@
 //! use kendali::tuning::StepTest;
 //! let plant = DelayedTransferFunction::fopdt(2.0, 0.5, 1.5)?;
 //! let t: Vec<f64> = (0..=2000).map(|k| k as f64 * 0.01).collect();
-//! let y = plant.step_response(&t)?;
+//! let y = plant.step_response(&t)?.output(0);
 //! let id = StepTest::new(&t, &y, 1.0)?.smith()?;
 //! assert!((id.model.gain - 2.0).abs() < 1e-5);
 //! assert!((id.model.dead_time - 0.5).abs() < 1e-5 && (id.model.time_constant - 1.5).abs() < 1e-5);
@@ -329,7 +329,7 @@ impl<'a> StepTest<'a> {
     /// let t: Vec<f64> = (0..1000).map(|k| k as f64 * 0.02).collect();
     /// let u: Vec<f64> = t.iter().map(|&t| if t >= 2.0 { 3.0 } else { 1.0 }).collect();
     /// let y: Vec<f64> = DelayedTransferFunction::fopdt(0.5, 1.0, 1.5)?
-    ///     .forced_response(&t, &u.iter().map(|v| v - 1.0).collect::<Vec<_>>())?;
+    ///     .forced_response(&t, &u.iter().map(|v| v - 1.0).collect::<Vec<_>>())?.output(0);
     /// let s = StepTest::from_input(&t, &u, &y)?;
     /// assert!((s.step_time() - 2.0).abs() < 1e-12 && s.input_step() == 2.0);
     /// assert!((s.smith()?.model.dead_time - 1.0).abs() < 1e-3);
@@ -744,7 +744,7 @@ impl StepTest<'_> {
     /// use kendali::delay::DelayedTransferFunction;
     /// use kendali::tuning::StepTest;
     /// let t: Vec<f64> = (0..=3000).map(|k| k as f64 * 0.01).collect();
-    /// let y = DelayedTransferFunction::fopdt(1.0, 1.0, 2.0)?.step_response(&t)?;
+    /// let y = DelayedTransferFunction::fopdt(1.0, 1.0, 2.0)?.step_response(&t)?.output(0);
     /// let id = StepTest::new(&t, &y, 1.0)?.symmetric_tangent(0.3)?;
     /// // The secant of an exponential is flatter than its initial slope: T > 2, L < 1.
     /// assert!(id.model.time_constant > 2.0 && id.model.dead_time < 1.0);
@@ -787,7 +787,7 @@ impl StepTest<'_> {
     /// use kendali::delay::DelayedTransferFunction;
     /// use kendali::tuning::StepTest;
     /// let t: Vec<f64> = (0..=3000).map(|k| k as f64 * 0.01).collect();
-    /// let y = DelayedTransferFunction::fopdt(1.0, 1.0, 2.0)?.step_response(&t)?;
+    /// let y = DelayedTransferFunction::fopdt(1.0, 1.0, 2.0)?.step_response(&t)?.output(0);
     /// let id = StepTest::new(&t, &y, 1.0)?.two_point(0.35, 0.85)?;
     /// assert!((id.model.time_constant - 2.0).abs() < 1e-5 && (id.model.dead_time - 1.0).abs() < 1e-5);
     /// # Ok::<(), kendali::Error>(())
@@ -814,7 +814,7 @@ impl StepTest<'_> {
     /// use kendali::delay::DelayedTransferFunction;
     /// use kendali::tuning::StepTest;
     /// let t: Vec<f64> = (0..=3000).map(|k| k as f64 * 0.01).collect();
-    /// let y = DelayedTransferFunction::fopdt(3.0, 0.7, 2.0)?.step_response(&t)?;
+    /// let y = DelayedTransferFunction::fopdt(3.0, 0.7, 2.0)?.step_response(&t)?.output(0);
     /// let id = StepTest::new(&t, &y, 2.0)?.smith()?;
     /// assert!((id.model.gain - 1.5).abs() < 1e-6 && (id.model.dead_time - 0.7).abs() < 1e-5);
     /// # Ok::<(), kendali::Error>(())
@@ -848,7 +848,7 @@ impl StepTest<'_> {
     /// use kendali::delay::DelayedTransferFunction;
     /// use kendali::tuning::StepTest;
     /// let t: Vec<f64> = (0..=3000).map(|k| k as f64 * 0.01).collect();
-    /// let y = DelayedTransferFunction::fopdt(1.0, 1.0, 2.0)?.step_response(&t)?;
+    /// let y = DelayedTransferFunction::fopdt(1.0, 1.0, 2.0)?.step_response(&t)?.output(0);
     /// let id = StepTest::new(&t, &y, 1.0)?.area()?;
     /// assert!((id.model.time_constant - 2.0).abs() < 1e-3 && (id.model.dead_time - 1.0).abs() < 1e-3);
     /// # Ok::<(), kendali::Error>(())
@@ -986,7 +986,7 @@ impl StepTest<'_> {
     /// use kendali::tuning::{FitOptions, StepTest};
     /// // A record with 2 s of baseline at y = 4 before a step of 0.5 at t = 2 s.
     /// let t: Vec<f64> = (0..1200).map(|k| k as f64 * 0.02).collect();
-    /// let y0 = DelayedTransferFunction::fopdt(3.0, 0.8, 2.5)?.step_response(&t)?;
+    /// let y0 = DelayedTransferFunction::fopdt(3.0, 0.8, 2.5)?.step_response(&t)?.output(0);
     /// let y: Vec<f64> = t.iter().map(|&tk| {
     ///     let k = ((tk - 2.0) / 0.02).round();
     ///     4.0 + if k >= 0.0 { 0.5 * y0[k as usize] } else { 0.0 }

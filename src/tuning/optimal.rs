@@ -171,6 +171,58 @@ pub struct OptimalTuning {
     pub evaluations: usize,
 }
 
+/// "criterion 1.23456, Ms 1.40000, stable" (or "unstable").
+///
+/// # Examples
+/// ```
+/// use kendali::control::ParallelGains;
+/// use kendali::delay::DelayedTransferFunction;
+/// use kendali::tuning::{evaluate_design, OptimalOptions};
+/// let plant = DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?;
+/// let e = evaluate_design(&plant, &ParallelGains { kp: 0.5, ki: 0.5, kd: 0.0 }, &OptimalOptions::default())?;
+/// assert!(e.to_string().starts_with("criterion ") && e.to_string().ends_with(", stable"));
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl core::fmt::Display for DesignEvaluation {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "criterion {}, Ms {}, {}",
+            Num(self.criterion),
+            Num(self.ms),
+            if self.stable { "stable" } else { "unstable" }
+        )
+    }
+}
+
+/// "Kp = …, Ki = …, Kd = …, Tf = … s: criterion …, Ms … (… evaluations)".
+///
+/// # Examples
+/// ```
+/// use kendali::delay::DelayedTransferFunction;
+/// use kendali::tuning::{optimal_pid, ControllerType, OptimalOptions};
+/// let o = OptimalOptions { controller: ControllerType::Pi, max_evaluations: 200, ..OptimalOptions::default() };
+/// let r = optimal_pid(&DelayedTransferFunction::fopdt(1.0, 0.5, 1.0)?, &o)?;
+/// let text = r.to_string();
+/// assert!(text.starts_with("Kp = ") && text.contains("Ms ") && text.ends_with("evaluations)"), "{text}");
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl core::fmt::Display for OptimalTuning {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "{}, Tf = {} s: criterion {}, Ms {} ({} evaluations)",
+            self.gains,
+            Num(self.filter_time_constant),
+            Num(self.criterion),
+            Num(self.ms),
+            self.evaluations
+        )
+    }
+}
+
 fn validate(options: &OptimalOptions) -> Result<()> {
     if !(options.ms_limit.is_finite() && options.ms_limit > 1.0) {
         return Err(Error::InvalidParameter {

@@ -59,6 +59,22 @@ pub enum ControllerType {
     Pid,
 }
 
+/// "P", "PI" or "PID".
+///
+/// # Examples
+/// ```
+/// assert_eq!(kendali::tuning::ControllerType::Pid.to_string(), "PID");
+/// ```
+impl core::fmt::Display for ControllerType {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            ControllerType::P => "P",
+            ControllerType::Pi => "PI",
+            ControllerType::Pid => "PID",
+        })
+    }
+}
+
 /// Gains produced by a tuning rule, in standard form, with the rule's name and source.
 ///
 /// # Examples
@@ -78,6 +94,54 @@ pub struct Tuning {
     td: f64,
     rule: &'static str,
     source: &'static str,
+}
+
+/// "PID by <rule>: Kp = …, Ti = … s, Td = … s (<source>)"; a PI omits Td and a P both times.
+///
+/// # Examples
+/// ```
+/// use kendali::tuning::{ziegler_nichols_closed_loop, ControllerType, UltimateParameters};
+/// let u = UltimateParameters { ultimate_gain: 10.0, ultimate_period: 2.0 };
+/// let t = ziegler_nichols_closed_loop(ControllerType::Pid, &u)?;
+/// let text = t.to_string();
+/// assert!(text.starts_with("PID by ") && text.contains("Kp = 6.00000, Ti = 1.00000 s, Td = 0.250000 s"), "{text}");
+/// let pi = ziegler_nichols_closed_loop(ControllerType::Pi, &u)?.to_string();
+/// assert!(pi.starts_with("PI by ") && !pi.contains("Td"), "{pi}");
+/// # Ok::<(), kendali::Error>(())
+/// ```
+impl core::fmt::Display for Tuning {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(f, "{} by {}: Kp = {}", self.controller, self.rule, Num(self.kp))?;
+        if self.controller != ControllerType::P {
+            write!(f, ", Ti = {} s", Num(self.ti))?;
+        }
+        if self.controller == ControllerType::Pid {
+            write!(f, ", Td = {} s", Num(self.td))?;
+        }
+        write!(f, " ({})", self.source)
+    }
+}
+
+/// "K = 2.00000, L = 0.500000 s, T = 4.00000 s" (the model K·e^(−Ls)/(Ts + 1)).
+///
+/// # Examples
+/// ```
+/// use kendali::tuning::FopdtParameters;
+/// let m = FopdtParameters { gain: 2.0, dead_time: 0.5, time_constant: 4.0 };
+/// assert_eq!(m.to_string(), "K = 2.00000, L = 0.500000 s, T = 4.00000 s");
+/// ```
+impl core::fmt::Display for FopdtParameters {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "K = {}, L = {} s, T = {} s",
+            Num(self.gain),
+            Num(self.dead_time),
+            Num(self.time_constant)
+        )
+    }
 }
 
 /// The gains a rule returns, validated: Kp finite and non-zero, Ti > 0 (∞ for P), Td finite
@@ -1118,6 +1182,68 @@ pub fn tyreus_luyben(controller: ControllerType, ultimate: &UltimateParameters) 
             rule,
             source,
         )),
+    }
+}
+
+/// "K = 1.00000, L = 0.200000 s, T1 = 2.00000 s, T2 = 0.500000 s".
+///
+/// # Examples
+/// ```
+/// use kendali::tuning::SopdtParameters;
+/// let m = SopdtParameters { gain: 1.0, dead_time: 0.2, time_constant: 2.0, second_time_constant: 0.5 };
+/// assert_eq!(m.to_string(), "K = 1.00000, L = 0.200000 s, T1 = 2.00000 s, T2 = 0.500000 s");
+/// ```
+impl core::fmt::Display for SopdtParameters {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "K = {}, L = {} s, T1 = {} s, T2 = {} s",
+            Num(self.gain),
+            Num(self.dead_time),
+            Num(self.time_constant),
+            Num(self.second_time_constant)
+        )
+    }
+}
+
+/// "Kv = 0.500000 1/s, L = 1.00000 s" (the model Kv·e^(−Ls)/s).
+///
+/// # Examples
+/// ```
+/// use kendali::tuning::IpdtParameters;
+/// let m = IpdtParameters { velocity_gain: 0.5, dead_time: 1.0 };
+/// assert_eq!(m.to_string(), "Kv = 0.500000 1/s, L = 1.00000 s");
+/// ```
+impl core::fmt::Display for IpdtParameters {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "Kv = {} 1/s, L = {} s",
+            Num(self.velocity_gain),
+            Num(self.dead_time)
+        )
+    }
+}
+
+/// "Ku = 10.0000, Pu = 2.00000 s".
+///
+/// # Examples
+/// ```
+/// use kendali::tuning::UltimateParameters;
+/// let u = UltimateParameters { ultimate_gain: 10.0, ultimate_period: 2.0 };
+/// assert_eq!(u.to_string(), "Ku = 10.0000, Pu = 2.00000 s");
+/// ```
+impl core::fmt::Display for UltimateParameters {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use crate::format::Num;
+        write!(
+            f,
+            "Ku = {}, Pu = {} s",
+            Num(self.ultimate_gain),
+            Num(self.ultimate_period)
+        )
     }
 }
 
