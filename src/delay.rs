@@ -336,7 +336,10 @@ impl DelayedTransferFunction {
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn feedback_step_response(&self, t: &[f64]) -> Result<TimeResponse> {
-        Ok(TimeResponse::single_output(t, self.feedback_step_samples(t)?))
+        Ok(TimeResponse::single_output(
+            t,
+            self.feedback_step_samples(t)?,
+        ))
     }
 
     /// [`DelayedTransferFunction::feedback_step_response`]'s output samples.

@@ -133,7 +133,10 @@ mod tests {
         assert_eq!(Cplx(C::new(3.0, 0.0)).to_string(), "3.00000");
         let r = [C::new(-1.0, 2.0), C::new(-3.0, 0.0), C::new(-1.0, -2.0)];
         assert_eq!(Roots(&r).to_string(), "-1.00000 ± 2.00000j, -3.00000");
-        assert_eq!(Roots(&[C::new(0.0, -1.0), C::new(0.0, 1.0)]).to_string(), "±1.00000j");
+        assert_eq!(
+            Roots(&[C::new(0.0, -1.0), C::new(0.0, 1.0)]).to_string(),
+            "±1.00000j"
+        );
         assert_eq!(Roots(&[]).to_string(), "none");
     }
 }

@@ -81,8 +81,10 @@
 //! ```
 //!
 //! **5. Verification as it will run.** [`simulate::simulate`] closes the loop around the
-//! nonlinear (or linear) plant with the controller sampled at `Ts` and held (ZOH), actuator
-//! limits, disturbances and seeded measurement noise; the record feeds [`StepInfo`] directly.
+//! plant — a nonlinear model, or directly the [`TransferFunction`], [`StateSpace`] or
+//! [`DelayedTransferFunction`] (dead time applied exactly) — with the controller sampled at
+//! `Ts` and held (ZOH), actuator limits, disturbances and seeded measurement noise; the
+//! record feeds [`StepInfo`] directly.
 //! ```
 //! # use kendali::{plants::DcMotor, response::linspace, tuning::{amigo, ControllerType, StepTest}};
 //! # use kendali::{Pid, PidOptions};

@@ -68,11 +68,11 @@
 //! ```
 
 use crate::control::Controller;
+use crate::delay::DelayedTransferFunction;
 use crate::integrate::{
     check_dimension, Dopri5, Dopri5Options, FixedStep, IntegrationStats, OdeSystem, Rk4,
     StateVector,
 };
-use crate::delay::DelayedTransferFunction;
 use crate::linearize::{LtiModel, NumericModel, MAX_INPUTS};
 use crate::{Error, Result, StateSpace, TransferFunction};
 
@@ -189,7 +189,10 @@ fn split_delay(delay: f64, ts: f64) -> Result<(usize, f64)> {
     let (whole, fraction) = if (ratio - nearest).abs() <= 1e-9 * nearest.max(1.0) {
         (nearest, 0.0)
     } else {
-        (ratio.floor(), (ratio - ratio.floor()).clamp(0.0, 1.0 - f64::EPSILON))
+        (
+            ratio.floor(),
+            (ratio - ratio.floor()).clamp(0.0, 1.0 - f64::EPSILON),
+        )
     };
     if whole > MAX_DELAY_SAMPLES as f64 {
         return Err(Error::TooLarge {
@@ -1123,8 +1126,7 @@ where
         }
     }
     let (plant_realization, controller_realization) = (plant.realize()?, controller.realize()?);
-    let (plant, controller): (&P::Model, &K::Model) =
-        (&plant_realization, &controller_realization);
+    let (plant, controller): (&P::Model, &K::Model) = (&plant_realization, &controller_realization);
     let (m, p) = (plant.inputs(), plant.outputs());
     check_sizes(m, p, options)?;
     if controller.inputs() != p || controller.outputs() != m {

@@ -2,7 +2,7 @@
 //! on a saturated loop, limits and bumpless transfer by proptest, sliding-mode chattering.
 
 use kendali::control::{
-    AntiWindup, Controller, DerivativeFilter, PidDiscretization, ParallelGains, Pid, PidOptions,
+    AntiWindup, Controller, DerivativeFilter, ParallelGains, Pid, PidDiscretization, PidOptions,
     SlidingMode, SlidingModeOptions, SlidingPid, SlidingPidOptions, StandardGains,
     SwitchingFunction,
 };

@@ -168,7 +168,8 @@ fn skew_one_is_the_inverse_peak_sensitivity() {
         let ms = max_sensitivity(l).unwrap().ms;
         let dm = disk_margin(l, 1.0).unwrap();
         assert!(rel(dm.alpha, 1.0 / ms) < CLOSED, "{l}: {dm:?} vs Ms = {ms}");
-        let t_peak = logspace(-3.0, 3.0, 20_001).unwrap()
+        let t_peak = logspace(-3.0, 3.0, 20_001)
+            .unwrap()
             .iter()
             .map(|&w| {
                 let v = l.freq_response(w);
@@ -199,7 +200,12 @@ fn published_siso_example() {
     assert!(rel(dm.gain_min * dm.gain_max, 1.0) < 1e-12); // balanced: γ_min = 1/γ_max
     assert!(rel(dm.gain_max_db, -dm.gain_min_db) < 1e-12);
     // α·|S − ½| = 1 at the reported frequency, and nowhere larger.
-    assert!(rel(dm.alpha * shifted_sensitivity(&l, 0.0, dm.frequency.unwrap()), 1.0) < CLOSED);
+    assert!(
+        rel(
+            dm.alpha * shifted_sensitivity(&l, 0.0, dm.frequency.unwrap()),
+            1.0
+        ) < CLOSED
+    );
     let classical = margins(&l).unwrap();
     assert!(rel(classical.gain_margin, 3.6) < 1e-12);
     assert!((classical.phase_margin_deg - 29.1).abs() < 0.05);
@@ -272,7 +278,10 @@ fn discrete_loop_against_a_sweep() {
     assert!(l.feedback_unity().unwrap().is_stable().unwrap());
     for &skew in &[0.0, 0.5, -0.5] {
         let dm = disk_margin(&l, skew).unwrap();
-        assert!(dm.frequency.unwrap() >= 0.0 && dm.frequency.unwrap() <= core::f64::consts::PI / ts + 1e-12);
+        assert!(
+            dm.frequency.unwrap() >= 0.0
+                && dm.frequency.unwrap() <= core::f64::consts::PI / ts + 1e-12
+        );
         let wn = core::f64::consts::PI / ts;
         let peak = (0..=200_000)
             .map(|i| shifted_sensitivity(&l, skew, wn * f64::from(i) / 200_000.0))
@@ -283,7 +292,12 @@ fn discrete_loop_against_a_sweep() {
             rel(dm.alpha * peak, 1.0) < 1e-7,
             "σ = {skew}: {dm:?} vs {peak}"
         );
-        assert!(rel(dm.alpha * shifted_sensitivity(&l, skew, dm.frequency.unwrap()), 1.0) < CLOSED);
+        assert!(
+            rel(
+                dm.alpha * shifted_sensitivity(&l, skew, dm.frequency.unwrap()),
+                1.0
+            ) < CLOSED
+        );
         check_against_classical(&l, &dm);
     }
 }
@@ -603,7 +617,9 @@ fn discrete_mimo_loop() {
     let lm = loop_at_a_time_margins(&g, &k, LoopSide::Input).unwrap();
     for x in &lm {
         assert_eq!(x.loop_transfer.sample_time(), Some(ts));
-        assert!(x.disk.alpha > 0.0 && x.disk.frequency.unwrap() <= core::f64::consts::PI / ts + 1e-12);
+        assert!(
+            x.disk.alpha > 0.0 && x.disk.frequency.unwrap() <= core::f64::consts::PI / ts + 1e-12
+        );
         check_against_classical(&x.loop_transfer, &x.disk);
     }
     let mm = multiloop_disk_margin_bound(&g, &k, LoopSide::Input, 0.0).unwrap();

@@ -79,7 +79,8 @@ fn pendulum_margins() {
     let m = margins(&alpha).unwrap();
     assert_eq!(m.gain_margin, f64::INFINITY);
     assert_eq!(m.phase_margin_deg, f64::INFINITY);
-    let peak = kendali::frequency::logspace(-3.0, 3.0, 6001).unwrap()
+    let peak = kendali::frequency::logspace(-3.0, 3.0, 6001)
+        .unwrap()
         .iter()
         .map(|&w| alpha.freq_response(w).norm())
         .fold(0.0, f64::max);

@@ -438,7 +438,12 @@ fn fits_from_any_input_record() {
         .enumerate()
         .map(|(k, v)| if k < 40 { 0.0 } else { v - 0.5 })
         .collect();
-    let y2 = truth.to_model().unwrap().forced_response(&t, &u2).unwrap().output(0);
+    let y2 = truth
+        .to_model()
+        .unwrap()
+        .forced_response(&t, &u2)
+        .unwrap()
+        .output(0);
     let il = ProcessData::new(&t, &u2, &y2)
         .unwrap()
         .fit_integrator_lag(&FitOptions::default())
@@ -744,7 +749,12 @@ fn second_order_damping_form_fits() {
         .iter()
         .map(|&t| if t >= 3.0 { 2.0 } else { 0.0 })
         .collect();
-    let y = truth.to_model().unwrap().forced_response(&t, &u).unwrap().output(0);
+    let y = truth
+        .to_model()
+        .unwrap()
+        .forced_response(&t, &u)
+        .unwrap()
+        .output(0);
     let f = ProcessData::new(&t, &u, &y)
         .unwrap()
         .fit_second_order(&FitOptions::default())

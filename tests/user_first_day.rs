@@ -141,7 +141,10 @@ fn a_fractional_delay_is_applied_exactly() {
     };
     let open = simulate(&delayed, &mut OpenLoopStep, [0.0; 2], &o).unwrap();
     // the exact ZOH response of G·e^(−0.125 s) to the recorded actuator sequence
-    let exact = delayed.forced_response(open.t(), open.u(0)).unwrap().output(0);
+    let exact = delayed
+        .forced_response(open.t(), open.u(0))
+        .unwrap()
+        .output(0);
     let worst = open
         .y(0)
         .iter()
@@ -278,5 +281,8 @@ fn a_nonlinear_model_with_constants_on_the_left_linearises_and_simulates() {
         *linear.y(1).last().unwrap(),
     );
     assert!(a_nl > 1e-3, "the pendulum falls: α = {a_nl}");
-    assert!((a_nl - a_lin).abs() < 1e-3 * a_lin.abs(), "{a_nl} vs {a_lin}");
+    assert!(
+        (a_nl - a_lin).abs() < 1e-3 * a_lin.abs(),
+        "{a_nl} vs {a_lin}"
+    );
 }

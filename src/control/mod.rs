@@ -76,8 +76,8 @@ pub use observer::Observer;
 pub use observer_controller::{ObserverController, TrackedOutput};
 
 pub use pid::{
-    AntiWindup, ContinuousCoefficients, DerivativeFilter, DiscreteCoefficients, PidDiscretization,
-    Gains, ParallelGains, Pid, PidOptions, PidOutput, SeriesGains, StandardGains,
+    AntiWindup, ContinuousCoefficients, DerivativeFilter, DiscreteCoefficients, Gains,
+    ParallelGains, Pid, PidDiscretization, PidOptions, PidOutput, SeriesGains, StandardGains,
 };
 pub use sliding_mode::{
     SlidingMode, SlidingModeOptions, SlidingModeOutput, SlidingPid, SlidingPidOptions,

@@ -78,7 +78,7 @@
 //! use kendali::{TransferFunction, frequency::{disk_margin, margins}};
 //! let l = TransferFunction::new(&[25.0], &[1.0, 10.0, 10.0, 10.0])?;
 //! let dm = disk_margin(&l, 0.0)?;
-//! assert!((dm.alpha - 0.458093).abs() < 1e-6 && (dm.frequency - 1.9550).abs() < 1e-3);
+//! assert!((dm.alpha - 0.458093).abs() < 1e-6 && (dm.frequency.unwrap() - 1.9550).abs() < 1e-3);
 //! assert!((dm.gain_min - 0.63).abs() < 5e-3 && (dm.gain_max - 1.59).abs() < 5e-3);
 //! assert!((dm.phase_margin_deg - 25.8).abs() < 0.05);
 //! let classical = margins(&l)?;

@@ -818,8 +818,18 @@ mod tests {
             ("asin", |v| v.asin(), |v| v.asin(), &[-0.9, 0.0, 0.6]),
             ("acos", |v| v.acos(), |v| v.acos(), &[-0.9, 0.0, 0.6]),
             ("atan", |v| v.atan(), |v| v.atan(), &[-3.0, 0.0, 0.6]),
-            ("atan2(y, 1.5)", |v| v.atan2(1.5), |v| v.atan2(1.5), &[-2.0, 0.5]),
-            ("atan2(0.7, x)", |v| Dual::constant(0.7).atan2(v), |v| 0.7f64.atan2(v), &[-2.0, 0.5]),
+            (
+                "atan2(y, 1.5)",
+                |v| v.atan2(1.5),
+                |v| v.atan2(1.5),
+                &[-2.0, 0.5],
+            ),
+            (
+                "atan2(0.7, x)",
+                |v| Dual::constant(0.7).atan2(v),
+                |v| 0.7f64.atan2(v),
+                &[-2.0, 0.5],
+            ),
             ("sinh", |v| v.sinh(), |v| v.sinh(), &[-1.5, 0.0, 2.0]),
             ("cosh", |v| v.cosh(), |v| v.cosh(), &[-1.5, 0.1, 2.0]),
             ("tanh", |v| v.tanh(), |v| v.tanh(), &[-1.5, 0.0, 2.0]),
@@ -833,7 +843,12 @@ mod tests {
             ("log10", |v| v.log10(), |v| v.log10(), &[0.2, 1.0, 7.0]),
             ("sqrt", |v| v.sqrt(), |v| v.sqrt(), &[0.2, 1.0, 7.0]),
             ("cbrt", |v| v.cbrt(), |v| v.cbrt(), &[-8.0, 0.2, 7.0]),
-            ("hypot(x, -1.2)", |v| v.hypot(-1.2), |v| v.hypot(-1.2), &[-2.0, 0.0, 0.5]),
+            (
+                "hypot(x, -1.2)",
+                |v| v.hypot(-1.2),
+                |v| v.hypot(-1.2),
+                &[-2.0, 0.0, 0.5],
+            ),
             ("recip", |v| v.recip(), |v| v.recip(), &[-2.0, 0.5]),
             ("powi(-3)", |v| v.powi(-3), |v| v.powi(-3), &[-2.0, 0.5]),
             ("powf(1.7)", |v| v.powf(1.7), |v| v.powf(1.7), &[0.3, 2.0]),
@@ -878,7 +893,11 @@ mod tests {
         let q = 2.0 / x;
         assert_eq!(q.value(), 2.0 / 0.7);
         assert!((q.derivative() + 2.0 / (0.7 * 0.7)).abs() < 1e-15);
-        assert!(1.0 < x * 2.0 && x > 0.5 && x == 0.7 && 0.7 == x && x != 0.8);
+        assert!(1.0 < x * 2.0);
+        assert!(x > 0.5);
+        assert!(x == 0.7);
+        assert!(0.7 == x);
+        assert!(x != 0.8);
         let mut y = x;
         y += 1.0;
         y *= 2.0;

@@ -112,7 +112,13 @@ pub struct Tuning {
 impl core::fmt::Display for Tuning {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         use crate::format::Num;
-        write!(f, "{} by {}: Kp = {}", self.controller, self.rule, Num(self.kp))?;
+        write!(
+            f,
+            "{} by {}: Kp = {}",
+            self.controller,
+            self.rule,
+            Num(self.kp)
+        )?;
         if self.controller != ControllerType::P {
             write!(f, ", Ti = {} s", Num(self.ti))?;
         }
