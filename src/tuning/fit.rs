@@ -276,7 +276,7 @@ pub struct ModelFit<P> {
     pub iterations: usize,
 }
 
-/// "<model>: fit 99.9900 %, residual RMS 1.00000e-6 (500 samples, 7 iterations)".
+/// "`model`: fit 99.9900 %, residual RMS 1.00000e-6 (500 samples, 7 iterations)".
 ///
 /// # Examples
 /// ```

@@ -96,7 +96,7 @@ pub struct Tuning {
     source: &'static str,
 }
 
-/// "PID by <rule>: Kp = …, Ti = … s, Td = … s (<source>)"; a PI omits Td and a P both times.
+/// "PID by `rule`: Kp = …, Ti = … s, Td = … s (`source`)"; a PI omits Td and a P both times.
 ///
 /// # Examples
 /// ```
