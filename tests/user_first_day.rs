@@ -4,6 +4,7 @@
 //! with constants on the left that linearises and simulates.
 
 use kendali::control::{Controller, ParallelGains, Pid, PidOptions};
+use kendali::integrate::Dopri5Options;
 use kendali::linearize::{
     finite_difference_jacobians, jacobians, linearize, FiniteDifferenceOptions, NonlinearModel,
     Scalar,
@@ -152,6 +153,25 @@ fn a_fractional_delay_is_applied_exactly() {
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(worst < 1e-9, "fractional delay vs exact: {worst}");
+    // the adaptive integrator is restarted at the switch inside each interval as well
+    let dopri = SimulationOptions {
+        integrator: Integrator::Dopri5(Dopri5Options {
+            rtol: 1e-10.into(),
+            atol: 1e-12.into(),
+            ..Default::default()
+        }),
+        sample_time: o.sample_time,
+        duration: o.duration,
+        ..Default::default()
+    };
+    let adaptive = simulate(&delayed, &mut OpenLoopStep, [0.0; 2], &dopri).unwrap();
+    let worst = adaptive
+        .y(0)
+        .iter()
+        .zip(&exact)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-8, "fractional delay (Dopri5) vs exact: {worst}");
     // and the undelayed open loop shifted by the delay, on the whole samples of 0.13 s
     let shifted = DelayedTransferFunction::new(plant_tf(), 0.13).unwrap();
     let a = simulate(&shifted, &mut OpenLoopStep, [0.0; 2], &o).unwrap();

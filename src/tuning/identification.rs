@@ -997,7 +997,7 @@ impl StepTest<'_> {
         let mut r = Vec::with_capacity(n - first);
         for k in first..n {
             acc += self.y[k];
-            if k >= first + 2 * w + 1 {
+            if k > first + 2 * w {
                 acc -= self.y[k - 2 * w - 1];
             }
             if k >= first + 2 * w {
@@ -1015,7 +1015,7 @@ impl StepTest<'_> {
         let down = peak + r[peak..].iter().position(|&v| v < 1.0)?;
         let half_period = at(down) - at(up);
         let overshoot = r_peak - 1.0;
-        if !(half_period > 0.0) || !(overshoot > 0.0 && overshoot < 1.0) {
+        if !(half_period > 0.0 && overshoot > 0.0 && overshoot < 1.0) {
             return None;
         }
         let ln = overshoot.ln();
