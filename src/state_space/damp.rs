@@ -91,7 +91,7 @@ impl fmt::Display for Damping {
                 format!("{:.3e}", p.re)
             } else {
                 let sign = if p.im < 0.0 { '-' } else { '+' };
-                format!("{:.3e} {sign} {:.3e}i", p.re, p.im.abs())
+                format!("{:.3e} {sign} {:.3e}j", p.re, p.im.abs())
             }
         };
         let w = self
