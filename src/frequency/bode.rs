@@ -416,7 +416,7 @@ mod tests {
             let num = crate::Polynomial::from_roots(&zeros).unwrap();
             let den = crate::Polynomial::from_roots(&poles).unwrap();
             let g = TransferFunction::from_polynomials(num, den, None).unwrap();
-            let mut w = logspace(-3.0, 2.0, 400);
+            let mut w = logspace(-3.0, 2.0, 400).unwrap();
             match case % 4 {
                 1 => w.reverse(),
                 2 => {
