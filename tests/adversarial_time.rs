@@ -13,10 +13,10 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use kendali::control::{
-    AntiWindup, Controller, DerivativeFilter, DiscreteStateSpace, Discretization, KalmanFilter,
-    NoiseCovariances, Observer, ParallelGains, Pid, PidOptions, SlidingMode, SlidingModeOptions,
-    SlidingPid, SlidingPidOptions, StandardGains, StateFeedback, StateFeedbackOptions,
-    SwitchingFunction,
+    AntiWindup, Controller, DerivativeFilter, DiscreteStateSpace, KalmanFilter, NoiseCovariances,
+    Observer, ParallelGains, Pid, PidDiscretization as Discretization, PidOptions, SlidingMode,
+    SlidingModeOptions, SlidingPid, SlidingPidOptions, StandardGains, StateFeedback,
+    StateFeedbackOptions, SwitchingFunction,
 };
 use kendali::delay::{pade, DelayedTransferFunction};
 use kendali::integrate::{
@@ -825,36 +825,54 @@ fn delay_cases(c: &mut Corpus) {
         ])
     });
     c.add("delay step empty grid", Class::Err("EmptyInput"), || {
-        DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?.step_response(&[])
+        DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?
+            .step_response(&[])
+            .map(|r| r.output(0))
     });
     c.add(
         "delay step non-uniform",
         Class::Err("InvalidParameter"),
-        || DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?.step_response(&[0.0, 1.0, 5.0]),
+        || {
+            DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?
+                .step_response(&[0.0, 1.0, 5.0])
+                .map(|r| r.output(0))
+        },
     );
     c.add("delay step dead time 1e6 s, 3 samples", Finite, || {
-        DelayedTransferFunction::fopdt(1.0, 1e6, 1.0)?.step_response(&[0.0, 1e-3, 2e-3])
+        DelayedTransferFunction::fopdt(1.0, 1e6, 1.0)?
+            .step_response(&[0.0, 1e-3, 2e-3])
+            .map(|r| r.output(0))
     });
     c.add(
         "delay step dead time 1e300 s on 1e-300 grid",
         Finite,
-        || DelayedTransferFunction::fopdt(1.0, 1e300, 1.0)?.step_response(&[0.0, 1e-300, 2e-300]),
+        || {
+            DelayedTransferFunction::fopdt(1.0, 1e300, 1.0)?
+                .step_response(&[0.0, 1e-300, 2e-300])
+                .map(|r| r.output(0))
+        },
     );
     c.add(
         "delay forced length mismatch",
         Class::Err("DimensionMismatch"),
-        || DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?.forced_response(&[0.0, 1.0], &[1.0]),
+        || {
+            DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?
+                .forced_response(&[0.0, 1.0], &[1.0])
+                .map(|r| r.output(0))
+        },
     );
     c.add("delay forced u nan", Class::Err("NonFinite"), || {
         DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?
             .forced_response(&[0.0, 1.0], &[1.0, f64::NAN])
+            .map(|r| r.output(0))
     });
     c.add(
         "delay step unstable rational part",
         Class::Err("SignalOverflow"),
         || {
-            let y =
-                DelayedTransferFunction::new(unstable(), 0.5)?.step_response(&grid(2001, 0.1))?;
+            let y = DelayedTransferFunction::new(unstable(), 0.5)?
+                .step_response(&grid(2001, 0.1))?
+                .output(0);
             if let Some(k) = y.iter().position(|v| !v.is_finite()) {
                 return Err(Error::SignalOverflow {
                     what: "(corpus: unchecked)",
@@ -867,19 +885,31 @@ fn delay_cases(c: &mut Corpus) {
     c.add(
         "delay feedback tiny delay, long horizon",
         Class::Err("TooLarge"),
-        || DelayedTransferFunction::fopdt(1.0, 1e-9, 1.0)?.feedback_step_response(&grid(101, 10.0)),
+        || {
+            DelayedTransferFunction::fopdt(1.0, 1e-9, 1.0)?
+                .feedback_step_response(&grid(101, 10.0))
+                .map(|r| r.output(0))
+        },
     );
     c.add("delay feedback improper", Class::Err("Improper"), || {
         let g = TransferFunction::new(&[1.0, 0.0, 0.0], &[1.0, 1.0])?;
-        DelayedTransferFunction::new(g, 1.0)?.feedback_step_response(&[0.0, 1.0])
+        DelayedTransferFunction::new(g, 1.0)?
+            .feedback_step_response(&[0.0, 1.0])
+            .map(|r| r.output(0))
     });
     c.add(
         "delay feedback unstable loop diverges",
         Class::Err("NonFiniteState"),
-        || DelayedTransferFunction::fopdt(10.0, 1.0, 1.0)?.feedback_step_response(&grid(2001, 1.0)),
+        || {
+            DelayedTransferFunction::fopdt(10.0, 1.0, 1.0)?
+                .feedback_step_response(&grid(2001, 1.0))
+                .map(|r| r.output(0))
+        },
     );
     c.add("delay feedback stable", Finite, || {
-        DelayedTransferFunction::fopdt(0.5, 1.0, 1.0)?.feedback_step_response(&grid(101, 0.1))
+        DelayedTransferFunction::fopdt(0.5, 1.0, 1.0)?
+            .feedback_step_response(&grid(101, 0.1))
+            .map(|r| r.output(0))
     });
     c.add("delay pade_approximation order 0", Finite, || {
         Ok(DelayedTransferFunction::fopdt(1.0, 1.0, 1.0)?
@@ -1417,16 +1447,16 @@ fn more_cases(c: &mut Corpus) {
             class,
             move || {
                 let p = pid_with((1.0, 1.0, 0.1), PidOptions::default())?;
-                let d = p.discrete_transfer_function(h)?;
+                let d = p.discrete_coefficients(h)?;
                 let mut v = d.numerator.to_vec();
                 v.extend(d.denominator);
                 Ok(v)
             },
         );
     }
-    c.add("pid transfer_function huge gains", Finite, || {
+    c.add("pid continuous_coefficients huge gains", Finite, || {
         let p = pid_with((1e300, 1e300, 1e300), PidOptions::default())?;
-        let c = p.transfer_function();
+        let c = p.continuous_coefficients();
         let mut v = c.numerator.to_vec();
         v.extend(c.denominator);
         Ok(v)
@@ -1469,7 +1499,8 @@ fn more_cases(c: &mut Corpus) {
         let y = DelayedTransferFunction::fopdt(2.0, 1.0, 3.0)
             .unwrap()
             .step_response(&t)
-            .unwrap();
+            .unwrap()
+            .output(0);
         (t, y)
     };
     let fo = |m: FopdtParameters| vec![m.gain, m.dead_time, m.time_constant];
@@ -1932,7 +1963,7 @@ fn tuning_cases(c: &mut Corpus) {
                     },
                     filter_time_constant: 0.0,
                 };
-                Ok(vec![s.evaluate(&[d])[0].ms])
+                Ok(vec![s.evaluate(&[d])[0].ms.unwrap_or(f64::NAN)])
             },
         );
     }
@@ -1941,7 +1972,8 @@ fn tuning_cases(c: &mut Corpus) {
         let y = DelayedTransferFunction::fopdt(2.0, 1.0, 3.0)
             .unwrap()
             .step_response(&t)
-            .unwrap();
+            .unwrap()
+            .output(0);
         (t, y)
     };
     c.add("step test empty", Class::Err("EmptyInput"), || {

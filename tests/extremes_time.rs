@@ -8,9 +8,9 @@
 #![allow(clippy::manual_flatten)]
 
 use kendali::control::{
-    AntiWindup, DerivativeFilter, Discretization, ParallelGains, Pid, PidOptions, SlidingMode,
-    SlidingModeOptions, SlidingPid, SlidingPidOptions, StateFeedback, StateFeedbackOptions,
-    SwitchingFunction,
+    AntiWindup, DerivativeFilter, ParallelGains, Pid, PidDiscretization as Discretization,
+    PidOptions, SlidingMode, SlidingModeOptions, SlidingPid, SlidingPidOptions, StateFeedback,
+    StateFeedbackOptions, SwitchingFunction,
 };
 use kendali::delay::{pade, DelayedTransferFunction};
 use kendali::integrate::{ClosureSystem, Dopri5, Dopri5Options, Euler, FixedStep, Heun, Rk4};
@@ -233,10 +233,10 @@ proptest! {
         let t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
         if let Ok(g) = DelayedTransferFunction::fopdt(gain, dead, tau) {
             if let Ok(y) = g.step_response(&t) {
-                prop_assert!(finite(&y));
+                prop_assert!(finite(&y.output(0)));
             }
             if let Ok(y) = g.feedback_step_response(&t) {
-                prop_assert!(finite(&y));
+                prop_assert!(finite(&y.output(0)));
             }
             if let Ok(p) = g.pade_approximation(3) {
                 prop_assert!(finite(p.num().coeffs()) && finite(p.den().coeffs()));
@@ -244,7 +244,7 @@ proptest! {
         }
         if let Ok(g) = DelayedTransferFunction::ipdt(gain, dead) {
             if let Ok(y) = g.step_response(&t) {
-                prop_assert!(finite(&y));
+                prop_assert!(finite(&y.output(0)));
             }
         }
     }
@@ -343,7 +343,7 @@ proptest! {
             if let Ok(s) = DesignSweep::new(&g, SweepOptions { samples: 200, ..SweepOptions::default() }) {
                 let d = PidDesign { gains: ParallelGains { kp, ki, kd: 0.0 }, filter_time_constant: 0.0 };
                 let m = s.evaluate(&[d]);
-                prop_assert!(m[0].ms >= 1.0 || m[0].ms.is_nan() && !(kp.is_finite() && ki.is_finite()) || m[0].step.is_err(), "{:?}", m[0]);
+                prop_assert!(m[0].ms.is_some_and(|ms| ms >= 1.0) || m[0].step.is_err(), "{:?}", m[0]);
             }
         }
     }

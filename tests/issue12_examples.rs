@@ -99,7 +99,8 @@ fn decreasing_time_vectors_are_refused() {
 // ===================================================================================
 mod time_half {
     use kendali::control::{
-        AntiWindup, DerivativeFilter, Discretization, ParallelGains, Pid, PidOptions,
+        AntiWindup, DerivativeFilter, ParallelGains, Pid, PidDiscretization as Discretization,
+        PidOptions,
     };
     use kendali::delay::DelayedTransferFunction;
     use kendali::integrate::{ClosureSystem, Dopri5, Dopri5Options, FixedStep, Rk4};
@@ -182,11 +183,11 @@ mod time_half {
     fn a_huge_dead_time_does_not_allocate_its_delay_line() {
         // 1e6 s on a 1 ms grid was a 1e9-sample (8 GB) line for a 3-sample answer
         let g = DelayedTransferFunction::fopdt(1.0, 1e6, 1.0).unwrap();
-        let y = g.step_response(&[0.0, 1e-3, 2e-3]).unwrap();
+        let y = g.step_response(&[0.0, 1e-3, 2e-3]).unwrap().output(0);
         assert_eq!(y, vec![0.0; 3]);
         // and one at the far end of the grid still arrives on time
         let g = DelayedTransferFunction::new(TransferFunction::gain(1.0), 2.0).unwrap();
-        let y = g.step_response(&[0.0, 1.0, 2.0, 3.0]).unwrap();
+        let y = g.step_response(&[0.0, 1.0, 2.0, 3.0]).unwrap().output(0);
         assert_eq!(y, vec![0.0, 0.0, 1.0, 1.0]);
     }
 
@@ -371,7 +372,11 @@ mod time_half {
                 filter_time_constant: 0.0,
             };
             let m = s.evaluate(&[d]);
-            assert!(m[0].ms >= 1.0, "kp = {kp}: Ms = {}", m[0].ms);
+            assert!(
+                m[0].ms.is_some_and(|ms| ms >= 1.0),
+                "kp = {kp}: Ms = {:?}",
+                m[0].ms
+            );
         }
     }
 
