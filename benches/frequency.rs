@@ -18,7 +18,7 @@ use num_complex::Complex64;
 fn loops() -> Vec<TransferFunction> {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/margins.json"
+        "/../tests/fixtures/margins.json"
     ))
     .expect("tests/fixtures/margins.json");
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();

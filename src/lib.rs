@@ -176,6 +176,7 @@
 //! [`Observer`], [`KalmanFilter`], [`ObserverController`]; fixed size, generic over
 //! `f32`/`f64`) and the tuning rules run on a microcontroller unchanged.
 #![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(missing_docs)]
 #![warn(clippy::all)]
 
@@ -183,46 +184,66 @@ pub mod error;
 pub use error::{Error, Result};
 
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod integrate;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use integrate::{Dopri5, Dopri5Options, OdeSystem, Rk4, Rodas4, Rodas4Options};
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod linearize;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use linearize::{linearize, trim, NonlinearModel, NumericModel};
 #[cfg(feature = "std")]
 pub(crate) mod linalg;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod plants;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod polynomial;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod simulate;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use polynomial::Polynomial;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod transfer_function;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use transfer_function::{FeedbackSign, TransferFunction, TransferFunctionMatrix, Zpk};
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod state_space;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use state_space::{Discretization, StateSpace};
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod response;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use response::TimeResponse;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod delay;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use delay::DelayedTransferFunction;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod design;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod matrix_equations;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod metrics;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use metrics::{IntegralCriteria, StepInfo, StepInfoOptions};
 
 pub mod control;
@@ -233,17 +254,30 @@ pub use control::{
 pub mod tuning;
 pub use tuning::Tuning;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod frequency;
 #[cfg(feature = "plot")]
+#[cfg_attr(docsrs, doc(cfg(feature = "plot")))]
 pub mod plot;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod stability;
 
+/// approx, whose `AbsDiffEq`/`RelativeEq`/`UlpsEq` the model and gain types implement, so that
+/// `approx::assert_relative_eq!` compares them (see [`Polynomial`] for the conventions).
+pub use approx;
 /// nalgebra, whose `DMatrix`/`DVector` are in the public API (state-space matrices, gains),
 /// re-exported so users need not match its version by hand.
+#[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use nalgebra;
 /// num-complex, whose `Complex64` is in the public API (poles, zeros, frequency responses).
+#[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use num_complex;
+mod approx_impls;
+#[cfg(feature = "serde")]
+mod serde_impls;
 
 /// The README's code blocks, compiled and run as doc-tests.
 #[cfg(all(doctest, feature = "std"))]

@@ -38,6 +38,7 @@ use crate::{Error, Result, StateSpace, TimeResponse, TransferFunction};
 
 /// Options for [`StepInfo`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct StepInfoOptions {
     /// Lower and upper rise-time levels as fractions of the step (default (0.1, 0.9)).
     pub rise_band: (f64, f64),
@@ -68,6 +69,7 @@ impl Default for StepInfoOptions {
 /// Times are in the units of the time vector (seconds), measured from its first sample;
 /// overshoot and undershoot are percentages of the step size |y_f − y₀|.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub struct StepInfo {
     /// Rise time between the two levels of `rise_band` (default 10 %→90 %).
@@ -577,6 +579,7 @@ pub(crate) fn require_steady_state(ss: &StateSpace) -> Result<()> {
 /// IAE = ∫|e| dt, ISE = ∫e² dt, ITAE = ∫t·|e| dt, ITSE = ∫t·e² dt, with t measured from the
 /// first sample. The grid may be non-uniform.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub struct IntegralCriteria {
     /// Integral of the absolute error.

@@ -2,7 +2,7 @@
 study 4's DC motor, each: C(s) with derivative filter, feedback(C*G), step_response on the
 same 2 001-sample grid t in [0, 5], step_info.
 
-Run: /tmp/kendali-reference-env/bin/python tools/bench_pythoncontrol_sweep.py
+Run: python tools/bench_pythoncontrol_sweep.py
 Prints the best of 3 repetitions as time per design.
 """
 import time

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Table of benches/step_response.rs: per-sample medians and kendali / min(hand loops).
 
-Usage: cargo bench --bench step_response && python3 tools/bench_ratios.py [target-dir]
+Usage: cargo bench -p kendali-benches --bench step_response && python3 tools/bench_ratios.py [target-dir]
 Reads <target-dir>/criterion/step_response_<n>_states/<variant>/<kind>/new/estimates.json.
 """
 import json

@@ -6,7 +6,7 @@ Run from the repository root with one BLAS thread, interleaved with the Rust ben
 
     OPENBLAS_NUM_THREADS=1 <python> tools/bench_scipy_care.py
 
-(<python> from ../shared/tools/reference-env.sh: python-control 0.10.2, scipy 1.17.1).
+(python from tools/reference-env.sh, pinned in tools/requirements.txt: python-control 0.10.2, scipy 1.17.1).
 Prints the median over 7 repeats of 2000 calls, in microseconds per call.
 """
 import os

@@ -5,7 +5,7 @@ ZOH per interval, PID on alpha (study gains x 0.3) plus the study's theta PID, b
 Euler with derivative filter Tf = Td/10, summed into Vm; each interval integrated by
 solve_ivp(method="RK45", rtol=1e-8, atol=1e-10). Prints wall time and rhs evaluations.
 
-Run: /tmp/kendali-reference-env/bin/python tools/bench_scipy_pendulum.py
+Run: python tools/bench_scipy_pendulum.py
 """
 import math
 import time

@@ -43,9 +43,9 @@ against scipy.linalg and a dense Kronecker-product solve (see meta["gram_check"]
 
 How to run (from the repository root)
 -------------------------------------
-    OPENBLAS_NUM_THREADS=1 /root/.cache/kendali-reference-env/bin/python tools/gen_design_fixtures.py
+    OPENBLAS_NUM_THREADS=1 python tools/gen_design_fixtures.py
 
-(create the environment with ``bash ../shared/tools/reference-env.sh`` if missing; the
+(create the environment with ``bash tools/reference-env.sh`` (see ``tools/README.md``) if missing; the
 script sets OPENBLAS_NUM_THREADS=1 itself before importing numpy).  Output is deterministic.
 
 Versions used to produce the committed fixture

@@ -27,7 +27,7 @@ lists of rows; floats written with full (round-trip) precision.
 
 How to run (from the repository root)
 -------------------------------------
-    /root/.cache/kendali-reference-env/bin/python tools/gen_discretize_fixtures.py
+    python tools/gen_discretize_fixtures.py
 
 The output is deterministic (no randomness).
 """

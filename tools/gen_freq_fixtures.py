@@ -29,11 +29,12 @@ crossings exist); every third system gets an integrator (L/s); every fifth is di
 
 How to run (from the repository root)
 -------------------------------------
-    /tmp/kendali-reference-env/bin/python tools/gen_freq_fixtures.py
+    python tools/gen_freq_fixtures.py
 
-(create the environment with ``bash /work/shared/tools/reference-env.sh`` if missing).
+(``python`` from the environment of ``tools/README.md``: ``tools/requirements.txt``).
 """
 import json
+import os
 import warnings
 
 import numpy as np
@@ -113,7 +114,8 @@ def main():
         "numpy": np.__version__,
         "conventions": "descending coefficients, den monic; gm as ratio; pm, phase in degrees",
     }
-    with open("tests/fixtures/frequency.json", "w") as fh:
+    repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with open(os.path.join(repo, "tests", "fixtures", "frequency.json"), "w") as fh:
         json.dump({"meta": meta, "systems": out}, fh, indent=1)
     print(len(out), "systems")
 

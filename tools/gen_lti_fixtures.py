@@ -28,9 +28,9 @@ use ``t = np.linspace(0, tfinal, N)``.
 
 How to run (from the repository root)
 -------------------------------------
-    /tmp/kendali-reference-env/bin/python tools/gen_lti_fixtures.py
+    python tools/gen_lti_fixtures.py
 
-(create the environment with ``bash /work/shared/tools/reference-env.sh`` if missing).
+(``python`` from the environment of ``tools/README.md``: ``tools/requirements.txt``).
 The output is deterministic: all randomness comes from ``np.random.seed(seed)``
 immediately before each ``control.rss`` call.
 

@@ -47,7 +47,7 @@ deterministic.
 
 How to run (from the repository root)
 -------------------------------------
-    OPENBLAS_NUM_THREADS=1 /root/.cache/kendali-reference-env/bin/python tools/gen_mimo_fixtures.py
+    OPENBLAS_NUM_THREADS=1 python tools/gen_mimo_fixtures.py
 
 (the script also sets OPENBLAS_NUM_THREADS=1 itself before importing numpy).
 slycot is NOT required (and was not installed): every reference is computed with

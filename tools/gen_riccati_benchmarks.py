@@ -55,7 +55,7 @@ of the stored float64 rounding, recorded in meta.verification.
 
 Run from the repository root:
 
-    OPENBLAS_NUM_THREADS=1 /root/.cache/kendali-reference-env/bin/python tools/gen_riccati_benchmarks.py
+    OPENBLAS_NUM_THREADS=1 python tools/gen_riccati_benchmarks.py
 
 (takes about a minute; the script sets OPENBLAS_NUM_THREADS=1 itself if unset).
 """
@@ -80,7 +80,8 @@ from mpmath import mp
 BUILD_DPS = 60      # precision used to build the coefficient matrices
 EXACT_DPS = 40      # precision for evaluating analytic solutions
 NEWTON_DPS = 50     # precision of the Newton refinement
-OUT_PATH = os.path.join("tests", "fixtures", "riccati_benchmarks.json")
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+OUT_PATH = os.path.join(REPO, "tests", "fixtures", "riccati_benchmarks.json")
 
 mp.dps = BUILD_DPS
 
@@ -1193,9 +1194,8 @@ SKIPPED = [
 
 
 def main():
-    here = os.getcwd()
-    if not os.path.isdir(os.path.join(here, "tests", "fixtures")):
-        sys.exit("run from the repository root (tests/fixtures not found)")
+    if not os.path.isdir(os.path.join(REPO, "tests", "fixtures")):
+        sys.exit("tests/fixtures not found next to tools/: run the copy inside a kendali clone")
     log = lambda s: print(s, flush=True)
     care, dare, verification = [], [], {}
     t0 = time.time()

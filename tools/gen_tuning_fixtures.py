@@ -11,12 +11,13 @@ Writes ``tests/fixtures/tuning.json`` (relative to the repository root):
 
 How to run (from the repository root)::
 
-    /tmp/kendali-reference-env/bin/python tools/gen_tuning_fixtures.py
+    python tools/gen_tuning_fixtures.py
 
-(recreate the environment with ``bash /work/shared/tools/reference-env.sh`` if missing).
+(``python`` from the environment of ``tools/README.md``: ``tools/requirements.txt``).
 """
 import json
 import math
+import os
 
 import control
 import numpy as np
@@ -50,6 +51,7 @@ for name, num, den, L in plants:
                    "gain_margin": float(gm), "phase_crossover": float(wcg)})
 out["margin"] = margin
 
-with open("tests/fixtures/tuning.json", "w") as f:
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+with open(os.path.join(REPO, "tests", "fixtures", "tuning.json"), "w") as f:
     json.dump(out, f, indent=1)
 print("wrote tests/fixtures/tuning.json")

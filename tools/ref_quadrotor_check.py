@@ -1,7 +1,7 @@
 """Study 2 (quadrotor) reference values for tests/studies/quadrotor.rs: closed-loop poles,
 2 % settling times and overshoots of the eight published gain sets, on the true loop (the
 published numerator kept) and on the study's simplified polynomial, in 40-digit arithmetic
-(sympy + mpmath, both in ../shared/tools/reference-env.sh). Run: python tools/ref_quadrotor_check.py
+(sympy + mpmath, both pinned in tools/requirements.txt). Run: python tools/ref_quadrotor_check.py
 The printed values were pasted into the tests as literals."""
 import sympy as sp, mpmath as mp
 mp.mp.dps = 40

@@ -86,6 +86,7 @@ use crate::error::{Error, Result};
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ParallelGains<T> {
     /// Proportional gain `Kp`.
     pub kp: T,
@@ -106,10 +107,19 @@ pub struct ParallelGains<T> {
 /// assert_eq!((p.kp, p.ki, p.kd), (2.0, 4.0, 0.5));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct StandardGains<T> {
     /// Controller gain `Kp`.
     pub kp: T,
     /// Integral (reset) time `Ti` in seconds, `> 0`; `+∞` for no integral action.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub ti: T,
     /// Derivative time `Td` in seconds, `≥ 0`.
     pub td: T,
@@ -124,10 +134,19 @@ pub struct StandardGains<T> {
 /// assert_eq!((s.kp, s.ti, s.td), (2.0, 4.0, 1.0));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct SeriesGains<T> {
     /// Series gain `Kp'`.
     pub kp: T,
     /// Series integral time `Ti'` in seconds, `> 0`; `+∞` for no integral action.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub ti: T,
     /// Series derivative time `Td'` in seconds, `≥ 0`.
     pub td: T,
@@ -143,6 +162,14 @@ pub struct SeriesGains<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub enum Gains<T> {
     /// Parallel form.
     Parallel(ParallelGains<T>),
@@ -457,6 +484,7 @@ impl<T: Float> Gains<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum DerivativeFilter<T> {
     /// No filter (`Tf = 0`); only valid with [`Discretization::BackwardEuler`].
     None,
@@ -475,6 +503,7 @@ pub enum DerivativeFilter<T> {
 /// assert_ne!(aw, AntiWindup::<f64>::Clamping);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum AntiWindup<T> {
     /// The integral keeps integrating whatever the limits (windup).
     None,
@@ -496,6 +525,7 @@ pub enum AntiWindup<T> {
 /// assert_eq!(Discretization::default(), Discretization::BackwardEuler);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Discretization {
     /// `s → (z − 1)/h`; the derivative filter is stable only for `h < 2·Tf`.
     ForwardEuler,
@@ -516,6 +546,14 @@ pub enum Discretization {
 /// assert!(o.output_max.is_infinite());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct PidOptions<T> {
     /// Derivative filter; default `Ratio(10)` (`Tf = Td/10`).
     pub derivative_filter: DerivativeFilter<T>,
@@ -525,8 +563,10 @@ pub struct PidOptions<T> {
     /// 0 puts the derivative on the measurement.
     pub derivative_setpoint_weight: T,
     /// Lower output limit; default `−∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_min: T,
     /// Upper output limit; default `+∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_max: T,
     /// Anti-windup; default [`AntiWindup::Clamping`] (acts only when a limit is finite).
     pub anti_windup: AntiWindup<T>,
@@ -563,6 +603,7 @@ impl<T: Float> Default for PidOptions<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PidOutput<T> {
     /// The limited output `u_k`.
     pub output: T,
@@ -603,6 +644,7 @@ impl<T: Float> PidOutput<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ContinuousCoefficients<T> {
     /// Numerator, descending powers of `s`.
     pub numerator: [T; 3],
@@ -624,6 +666,7 @@ pub struct ContinuousCoefficients<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DiscreteCoefficients<T> {
     /// Numerator `[n0, n1, n2]`.
     pub numerator: [T; 3],
@@ -1111,6 +1154,7 @@ impl<T: Float> Controller<T> for Pid<T> {
 
 /// # Analysis with transfer functions (feature `std`)
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 impl Pid<f64> {
     /// The continuous controller C(s) from error to output as a [`TransferFunction`](crate::TransferFunction)
     /// (set-point weights b = c = 1, no limits): see [`Pid::transfer_function`]. With the

@@ -58,6 +58,7 @@ use crate::error::{Error, Result};
 /// assert!((SwitchingFunction::Tanh { boundary_layer: 1.0 }.evaluate(1.0) - 1.0f64.tanh()).abs() < 1e-15);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum SwitchingFunction<T> {
     /// `sign(s)` (0 at `s = 0`).
     Sign,
@@ -141,6 +142,14 @@ fn finite<T: Float>(name: &'static str, v: T) -> Result<()> {
 /// assert_eq!((o.surface_slope, o.integral_weight), (1.0, 0.0));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct SlidingModeOptions<T> {
     /// Surface slope `λ` (1/s), default 1.
     pub surface_slope: T,
@@ -153,8 +162,10 @@ pub struct SlidingModeOptions<T> {
     /// Switching function, default [`SwitchingFunction::Sign`].
     pub switching: SwitchingFunction<T>,
     /// Lower output limit, default `−∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_min: T,
     /// Upper output limit, default `+∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_max: T,
 }
 
@@ -181,6 +192,7 @@ impl<T: Float> Default for SlidingModeOptions<T> {
 /// assert_eq!(o.surface, 0.5);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SlidingModeOutput<T> {
     /// The limited output `u_k`.
     pub output: T,
@@ -424,6 +436,14 @@ impl<T: Float> Controller<T> for SlidingMode<T> {
 /// assert_eq!((o.kp, o.ki, o.kd, o.surface_constant), (1.0, 0.0, 0.0, 0.5));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct SlidingPidOptions<T> {
     /// Proportional gain `Kp`, default 1.
     pub kp: T,
@@ -436,8 +456,10 @@ pub struct SlidingPidOptions<T> {
     /// Switching function, default [`SwitchingFunction::Sign`].
     pub switching: SwitchingFunction<T>,
     /// Lower output limit, default `−∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_min: T,
     /// Upper output limit, default `+∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_max: T,
 }
 

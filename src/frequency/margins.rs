@@ -28,17 +28,21 @@ use crate::{Error, Polynomial, Result, TransferFunction};
 
 /// A phase crossover (L real and negative) and the gain margin there.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct GainCrossing {
     /// Phase-crossover frequency in rad/s.
     pub frequency: f64,
     /// Gain margin as a ratio, 1/|L(jω)| (python-control's `gm`).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub gain_margin: f64,
     /// Gain margin in dB, −20·log₁₀|L(jω)|.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub gain_margin_db: f64,
 }
 
 /// A gain crossover (|L| = 1) with the phase margin and delay margin there.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PhaseCrossing {
     /// Gain-crossover frequency in rad/s.
     pub frequency: f64,
@@ -46,11 +50,13 @@ pub struct PhaseCrossing {
     pub phase_margin_deg: f64,
     /// Delay margin in seconds: the smallest extra delay that moves this crossing onto −1,
     /// ((PM mod 360°) in rad)/ω.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub delay_margin: f64,
 }
 
 /// A local minimum of |1 + L(jω)| at ω > 0 (python-control's stability margin `sm`).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SensitivityPeak {
     /// Frequency in rad/s.
     pub frequency: f64,
@@ -61,6 +67,7 @@ pub struct SensitivityPeak {
 /// Every crossing of a loop transfer function (MATLAB's `allmargin`, python-control's
 /// `stability_margins(returnall=True)`), each list sorted by frequency.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct AllMargins {
     /// Phase crossovers with their gain margins.
     pub gain_margins: Vec<GainCrossing>,
@@ -77,6 +84,7 @@ pub struct AllMargins {
 
 /// A frequency at which the loop's response is real (a crossing of the real axis).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RealAxisCrossing {
     /// Frequency in rad/s.
     pub frequency: f64,
@@ -88,31 +96,40 @@ pub struct RealAxisCrossing {
 ///
 /// Missing crossings give an infinite margin and no frequency (`None`).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Margins {
     /// Gain margin as a ratio: of all phase crossovers, the one with |log GM| smallest.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub gain_margin: f64,
     /// The same gain margin in dB.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub gain_margin_db: f64,
     /// Its phase-crossover frequency in rad/s; `None` when L never crosses the negative real
     /// axis (the gain margin is then ∞).
     pub phase_crossover_frequency: Option<f64>,
     /// Phase margin in degrees: of all gain crossovers, the one with |PM| smallest.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub phase_margin_deg: f64,
     /// Its gain-crossover frequency in rad/s; `None` when |L| never equals 1 (the phase
     /// margin is then ∞).
     pub gain_crossover_frequency: Option<f64>,
     /// The smallest delay margin over all gain crossovers, in seconds.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub delay_margin: f64,
     /// Stability margin: min |1 + L| over the local minima at ω > 0 (∞ if none).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub stability_margin: f64,
 }
 
 /// Maximum sensitivity Ms = max over ω ≥ 0 of |S(jω)| = |1/(1 + L(jω))|.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct MaxSensitivity {
     /// Ms (∞ when 1 + L vanishes on the imaginary axis).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub ms: f64,
     /// Where it occurs in rad/s (∞ for the high-frequency limit).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub frequency: f64,
 }
 

@@ -33,6 +33,7 @@ use crate::{Error, Polynomial, Result, TransferFunction};
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[non_exhaustive]
 pub enum Discretization {
     /// Zero-order hold: exact for piecewise-constant inputs. Ad = e^{A·Ts},

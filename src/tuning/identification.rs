@@ -90,6 +90,7 @@ const MAX_NOISE: f64 = 0.10;
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Identification {
     /// The model `K·e^(−Ls)/(Ts + 1)`.
     pub model: FopdtParameters,
@@ -145,6 +146,7 @@ impl FopdtParameters {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct IpdtIdentification {
     /// The model `Kv·e^(−Ls)/s`.
     pub model: IpdtParameters,

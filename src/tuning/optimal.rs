@@ -61,6 +61,7 @@ use crate::{Error, Result};
 /// assert_ne!(kendali::tuning::Criterion::Iae, kendali::tuning::Criterion::Itae);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Criterion {
     /// `∫|e| dt`.
     Iae,
@@ -75,6 +76,7 @@ pub enum Criterion {
 /// assert_ne!(kendali::tuning::Excitation::SetPoint, kendali::tuning::Excitation::LoadDisturbance);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Excitation {
     /// Unit step of the set-point `r`.
     SetPoint,
@@ -90,6 +92,7 @@ pub enum Excitation {
 /// assert_eq!((o.ms_limit, o.derivative_filter_ratio), (1.4, 10.0));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct OptimalOptions {
     /// PI or PID (P is rejected).
     pub controller: ControllerType,
@@ -137,10 +140,13 @@ impl Default for OptimalOptions {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DesignEvaluation {
     /// The criterion value (`+∞` when unstable).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub criterion: f64,
     /// Maximum sensitivity.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub ms: f64,
     /// Whether the simulated loop settled.
     pub stable: bool,
@@ -158,14 +164,17 @@ pub struct DesignEvaluation {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct OptimalTuning {
     /// The optimal gains (parallel form).
     pub gains: ParallelGains<f64>,
     /// The derivative filter time constant `Tf = Kd/(N·Kp)` (0 for PI).
     pub filter_time_constant: f64,
     /// The criterion at the optimum.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub criterion: f64,
     /// Ms at the optimum (≤ the limit).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub ms: f64,
     /// Criterion evaluations used.
     pub evaluations: usize,

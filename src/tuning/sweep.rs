@@ -421,6 +421,7 @@ impl DesignSweep {
     /// # Ok::<(), kendali::Error>(())
     /// ```
     #[cfg(feature = "parallel")]
+    #[cfg_attr(docsrs, doc(cfg(feature = "parallel")))]
     #[must_use]
     pub fn evaluate_parallel(&self, designs: &[PidDesign]) -> Vec<DesignMetrics> {
         use rayon::prelude::*;
