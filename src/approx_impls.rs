@@ -161,8 +161,8 @@ mod models {
 
     macro_rules! model_approx {
         ($ty:ty, |$a:ident, $b:ident, $f:ident| $body:expr) => {
-            /// Compared as described in the crate's `approx` conventions (see
-            /// [`crate::approx`]): coefficient- or element-wise with each number's tolerance.
+            /// Coefficient- or element-wise, each number within `epsilon`; see
+            /// [Comparing models with `approx`](crate#comparing-models-with-approx).
             impl AbsDiffEq for $ty {
                 type Epsilon = f64;
 
@@ -177,8 +177,8 @@ mod models {
                 }
             }
 
-            /// Compared as described in the crate's `approx` conventions (see
-            /// [`crate::approx`]), each number with `relative_eq`.
+            /// Coefficient- or element-wise, each number with `relative_eq`; see
+            /// [Comparing models with `approx`](crate#comparing-models-with-approx).
             impl RelativeEq for $ty {
                 fn default_max_relative() -> f64 {
                     f64::EPSILON
@@ -193,8 +193,8 @@ mod models {
                 }
             }
 
-            /// Compared as described in the crate's `approx` conventions (see
-            /// [`crate::approx`]), each number with `ulps_eq`.
+            /// Coefficient- or element-wise, each number with `ulps_eq`; see
+            /// [Comparing models with `approx`](crate#comparing-models-with-approx).
             impl UlpsEq for $ty {
                 fn default_max_ulps() -> u32 {
                     4

@@ -170,11 +170,64 @@
 //! | `std` | yes | everything; without it only [`control`], [`tuning::rules`] and [`Error`] remain (`no_std`, no allocation) |
 //! | `plot` | yes | SVG charts on `plotters`' SVG backend ([`plot`]) |
 //! | `parallel` | no | [`tuning::sweep`] spreads design evaluations over cores with `rayon` |
+//! | `serde` | no | `Serialize`/`Deserialize` for models, controllers, gains, tuning results, step metrics and margins (also without `std`) |
 //!
 //! With `default-features = false` the crate is `no_std` without `alloc`: the [`Pid`],
 //! [`SlidingMode`] and [`SlidingPid`] controllers, the state-space runtime ([`StateFeedback`],
 //! [`Observer`], [`KalmanFilter`], [`ObserverController`]; fixed size, generic over
 //! `f32`/`f64`) and the tuning rules run on a microcontroller unchanged.
+//! Such a build compiles only `num-traits`, `libm`, `approx` and `thiserror` (plus `serde`
+//! with that feature): nalgebra and num-complex come with `std`. `.ci/no_std_consumer` is a
+//! `#![no_std]` crate with its own panic handler that CI builds this way.
+//!
+//! nalgebra and num-complex, whose `DMatrix`/`Complex64` appear in the API, are re-exported
+//! ([`nalgebra`], [`num_complex`]), as is [`approx`].
+//!
+//! # Comparing models with `approx`
+//! Polynomials, transfer functions, delayed transfer functions, state-space models and PID
+//! gains implement approx's `AbsDiffEq`, `RelativeEq` and `UlpsEq`, so
+//! `assert_relative_eq!(g, h, max_relative = 1e-12)` works on them. The comparisons are
+//! coefficient- or element-wise:
+//! - polynomials in descending powers, the shorter padded with leading zeros;
+//! - transfer functions as numerator and denominator after the usual normalisation (monic
+//!   denominator), and the same time domain with close sample times. Representations are
+//!   compared, not rational functions up to cancellation: `(s + 1)/((s + 1)(s + 2))` is not
+//!   close to `1/(s + 2)` (call `minreal` first);
+//! - state-space models with the same dimensions, then A, B, C, D element-wise: this is not
+//!   invariant under a change of state coordinates (compare transfer functions for that);
+//! - gains field by field, equal infinities (`Ti = +∞`) equal; [`control::Gains`] of different
+//!   forms never close.
+//! ```
+//! use kendali::approx::{assert_relative_eq, relative_ne};
+//! use kendali::TransferFunction;
+//! let g = TransferFunction::new(&[2.0, 1.0], &[1.0, 3.0, 5.0, 1.0])?;
+//! let back = g.to_state_space()?.to_transfer_function(0, 0)?; // through A, B, C, D
+//! assert_relative_eq!(g, back, epsilon = 1e-12, max_relative = 1e-12);
+//! let h = TransferFunction::new(&[2.02, 1.0], &[1.0, 3.0, 5.0, 1.0])?;
+//! assert!(relative_ne!(g, h, max_relative = 1e-6));
+//! # Ok::<(), kendali::Error>(())
+//! ```
+//!
+//! # Saving and loading with `serde`
+//! With feature `serde`, models, controllers, gains and options, tuning results, step metrics
+//! and margins implement `Serialize` and `Deserialize`. Types with invariants are read back
+//! through their checked constructor, so invalid data (a zero denominator, matrices of the
+//! wrong size, limits the wrong way round) is a deserialisation error, never an invalid value.
+//! A [`Pid`] is written as its gains and options and read back reset, as [`Pid::new`] returns
+//! it. JSON has no infinity: `±∞` (an unbounded output limit, `Ti = +∞`, an infinite margin)
+//! is written as `"inf"`/`"-inf"`. The wire forms are listed in `src/serde_impls.rs`.
+//! ```
+//! # #[cfg(feature = "serde")] {
+//! use kendali::control::{Pid, PidOptions, StandardGains};
+//! let pid = Pid::new(StandardGains { kp: 2.0, ti: 0.5, td: 0.1 }, PidOptions::default())?;
+//! let saved = serde_json::to_string(&pid).unwrap();
+//! let loaded: Pid<f64> = serde_json::from_str(&saved).unwrap();
+//! assert_eq!(loaded, pid);
+//! let bad = r#"{"num":[1.0],"den":[0.0]}"#; // a zero denominator
+//! assert!(serde_json::from_str::<kendali::TransferFunction>(bad).is_err());
+//! # }
+//! # Ok::<(), kendali::Error>(())
+//! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(missing_docs)]

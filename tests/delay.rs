@@ -44,11 +44,9 @@ fn pade_textbook_orders_one_and_two() {
     assert_eq!(p1.num().coeffs(), &[-1.0, 2.0 / l]);
     assert_eq!(p1.den().coeffs(), &[1.0, 2.0 / l]);
     let p2 = pade(l, 2).unwrap();
-    let want = [1.0, 6.0 / l, 12.0 / (l * l)];
-    for ((a, b), w) in p2.num().coeffs().iter().zip(p2.den().coeffs()).zip(want) {
-        assert!((b - w).abs() < 1e-12 * w.abs());
-        assert!((a.abs() - w).abs() < 1e-12 * w.abs());
-    }
+    let (a1, a0) = (6.0 / l, 12.0 / (l * l));
+    let want = kendali::TransferFunction::new(&[1.0, -a1, a0], &[1.0, a1, a0]).unwrap();
+    kendali::approx::assert_relative_eq!(p2, want, max_relative = 1e-12);
 }
 
 #[test]

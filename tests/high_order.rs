@@ -148,8 +148,6 @@ fn round_trip_at_order_20() {
     for (a, b) in [(g.den(), back.den()), (g.num(), back.num())] {
         let scale = a.coeffs().iter().map(|c| c.abs()).fold(0.0, f64::max);
         assert_eq!(a.degree(), b.degree());
-        for (x, y) in a.coeffs().iter().zip(b.coeffs()) {
-            assert!((x - y).abs() <= 1e-10 * scale, "{x} vs {y}");
-        }
+        kendali::approx::assert_abs_diff_eq!(a, b, epsilon = 1e-10 * scale);
     }
 }
