@@ -164,7 +164,11 @@ fn controllers_round_trip_and_bad_options_are_refused() {
     round_trip(&pid32);
     // limits the wrong way round in a saved controller are refused by Pid::new
     let saved = serde_json::to_string(&pid).unwrap();
-    let e = error_of::<Pid<f64>>(&text_with(&saved, r#""output_max":"inf""#, r#""output_max":-50.0"#));
+    let e = error_of::<Pid<f64>>(&text_with(
+        &saved,
+        r#""output_max":"inf""#,
+        r#""output_max":-50.0"#,
+    ));
     assert!(e.contains("output"), "{e}");
     let sm = SlidingMode::new(SlidingModeOptions {
         switching: SwitchingFunction::Tanh {
