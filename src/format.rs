@@ -1,15 +1,32 @@
-//! Number formatting shared by the `Display` impls of the result types: one rule everywhere.
+//! Number formatting shared by the `Display` impls of the result types: one rule everywhere,
+//! and public so that a program prints its own numbers, poles and zeros the same way.
 //!
 //! A real number prints with 6 significant digits, in scientific notation outside
 //! 1e-4 ≤ |x| < 1e6, and never as "-0". A complex number prints as `a + bj` / `a − bj`
 //! (`a` alone when real), and a list of roots pairs conjugates as `a ± bj`. Everything writes
 //! into the formatter, so the rule also serves the `no_std` controllers.
+//!
+//! ```
+//! use kendali::format::{Num, Roots};
+//! use kendali::TransferFunction;
+//! let g = TransferFunction::new(&[1.0], &[1.0, 2.0, 5.0])?; // poles −1 ± 2j
+//! assert_eq!(Roots(&g.poles()?).to_string(), "-1.00000 ± 2.00000j");
+//! assert_eq!(format!("{}", Num(-0.0)), "0");
+//! # Ok::<(), kendali::Error>(())
+//! ```
 
 use core::fmt;
 
 /// A real number by the crate's rule (see the [module docs](self)).
+///
+/// ```
+/// use kendali::format::Num;
+/// assert_eq!(Num(1234.5678).to_string(), "1234.57");
+/// assert_eq!(Num(2.5e-7).to_string(), "2.50000e-7");
+/// assert_eq!(Num(f64::INFINITY).to_string(), "∞");
+/// ```
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Num(pub(crate) f64);
+pub struct Num(pub f64);
 
 impl fmt::Display for Num {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -35,9 +52,15 @@ impl fmt::Display for Num {
 }
 
 /// A complex number `a + bj` (`a` when the imaginary part is zero, `bj` when the real part is).
+///
+/// ```
+/// use kendali::format::Cplx;
+/// use kendali::num_complex::Complex64;
+/// assert_eq!(Cplx(Complex64::new(-0.5, -3.0)).to_string(), "-0.500000 - 3.00000j");
+/// ```
 #[cfg(feature = "std")]
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Cplx(pub(crate) num_complex::Complex64);
+pub struct Cplx(pub num_complex::Complex64);
 
 #[cfg(feature = "std")]
 impl fmt::Display for Cplx {
@@ -56,9 +79,18 @@ impl fmt::Display for Cplx {
 
 /// Roots as a comma-separated list, each conjugate pair once as `a ± bj` (in the order of the
 /// member with positive imaginary part, or of the first met); `none` for an empty list.
+/// Two roots pair when one is the conjugate of the other to within 1e-12 relative.
+///
+/// ```
+/// use kendali::format::Roots;
+/// use kendali::num_complex::Complex64 as C;
+/// let r = [C::new(-2.0, 0.0), C::new(0.0, 1.0), C::new(0.0, -1.0)];
+/// assert_eq!(Roots(&r).to_string(), "-2.00000, ±1.00000j");
+/// assert_eq!(Roots(&[]).to_string(), "none");
+/// ```
 #[cfg(feature = "std")]
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Roots<'a>(pub(crate) &'a [num_complex::Complex64]);
+pub struct Roots<'a>(pub &'a [num_complex::Complex64]);
 
 #[cfg(feature = "std")]
 impl fmt::Display for Roots<'_> {

@@ -183,7 +183,7 @@
 
 pub mod error;
 pub use error::{Error, Result};
-pub(crate) mod format;
+pub mod format;
 
 #[cfg(feature = "std")]
 pub mod integrate;
