@@ -3,9 +3,9 @@
 #![cfg(feature = "serde")]
 
 use kendali::control::{
-    AntiWindup, DerivativeFilter, Discretization as PidDiscretization, Gains, ParallelGains, Pid,
-    PidOptions, SeriesGains, SlidingMode, SlidingModeOptions, SlidingPid, SlidingPidOptions,
-    StandardGains, SwitchingFunction,
+    AntiWindup, DerivativeFilter, Gains, ParallelGains, Pid, PidDiscretization, PidOptions,
+    SeriesGains, SlidingMode, SlidingModeOptions, SlidingPid, SlidingPidOptions, StandardGains,
+    SwitchingFunction,
 };
 use kendali::frequency::{all_margins, margins};
 use kendali::tuning::{
