@@ -252,3 +252,57 @@ fn metrics_and_margins_round_trip() {
     assert!(m.gain_margin.is_infinite());
     assert!(round_trip(&m).contains(r#""gain_margin":"inf""#));
 }
+
+#[test]
+fn every_rule_on_other_models_round_trips() {
+    use kendali::tuning::{
+        amigo, cohen_coon, imc, simc_pi_integrating, simc_pid, simc_pid_integrating, tyreus_luyben,
+        ziegler_nichols_open_loop, ziegler_nichols_open_loop_without_gain, IntegratorLagParameters,
+        IpdtParameters, SopdtParameters,
+    };
+    // models unlike the ones the rule lookup runs on: the name, not the numbers, is matched
+    let fopdt = FopdtParameters {
+        gain: 0.3,
+        dead_time: 1.7,
+        time_constant: 0.9,
+    };
+    let ultimate = UltimateParameters {
+        ultimate_gain: 12.0,
+        ultimate_period: 0.4,
+    };
+    let mut tunings = Vec::new();
+    for c in [ControllerType::P, ControllerType::Pi, ControllerType::Pid] {
+        tunings.extend(ziegler_nichols_open_loop(c, &fopdt));
+        tunings.extend(ziegler_nichols_open_loop_without_gain(c, 1.7, 0.9));
+        tunings.extend(cohen_coon(c, &fopdt));
+        tunings.extend(amigo(c, &fopdt));
+        tunings.extend(imc(c, &fopdt, 0.5));
+        tunings.extend(tyreus_luyben(c, &ultimate));
+    }
+    let sopdt = SopdtParameters {
+        gain: 2.0,
+        dead_time: 0.1,
+        time_constant: 5.0,
+        second_time_constant: 0.7,
+    };
+    tunings.extend(simc_pid(&sopdt, Some(0.3)));
+    tunings.extend(simc_pi_integrating(
+        &IpdtParameters {
+            velocity_gain: 0.2,
+            dead_time: 2.0,
+        },
+        None,
+    ));
+    tunings.extend(simc_pid_integrating(
+        &IntegratorLagParameters {
+            velocity_gain: 0.2,
+            dead_time: 2.0,
+            time_constant: 4.0,
+        },
+        None,
+    ));
+    assert!(tunings.len() >= 14, "{}", tunings.len());
+    for t in &tunings {
+        round_trip(t);
+    }
+}
