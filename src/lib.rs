@@ -172,60 +172,134 @@
 //! | `std` | yes | everything; without it only [`control`], [`tuning::rules`] and [`Error`] remain (`no_std`, no allocation) |
 //! | `plot` | yes | SVG charts on `plotters`' SVG backend ([`plot`]) |
 //! | `parallel` | no | [`tuning::sweep`] spreads design evaluations over cores with `rayon` |
+//! | `serde` | no | `Serialize`/`Deserialize` for models, controllers, gains, tuning results, step metrics and margins (also without `std`) |
 //!
 //! With `default-features = false` the crate is `no_std` without `alloc`: the [`Pid`],
 //! [`SlidingMode`] and [`SlidingPid`] controllers, the state-space runtime ([`StateFeedback`],
 //! [`Observer`], [`KalmanFilter`], [`ObserverController`]; fixed size, generic over
 //! `f32`/`f64`) and the tuning rules run on a microcontroller unchanged.
+//! Such a build compiles only `num-traits`, `libm`, `approx` and `thiserror` (plus `serde`
+//! with that feature): nalgebra and num-complex come with `std`. `.ci/no_std_consumer` is a
+//! `#![no_std]` crate with its own panic handler that CI builds this way.
+//!
+//! nalgebra and num-complex, whose `DMatrix`/`Complex64` appear in the API, are re-exported
+//! ([`nalgebra`], [`num_complex`]), as is [`approx`].
+//!
+//! # Comparing models with `approx`
+//! Polynomials, transfer functions, delayed transfer functions, state-space models and PID
+//! gains implement approx's `AbsDiffEq`, `RelativeEq` and `UlpsEq`, so
+//! `assert_relative_eq!(g, h, max_relative = 1e-12)` works on them. The comparisons are
+//! coefficient- or element-wise:
+//! - polynomials in descending powers, the shorter padded with leading zeros;
+//! - transfer functions as numerator and denominator after the usual normalisation (monic
+//!   denominator), and the same time domain with close sample times. Representations are
+//!   compared, not rational functions up to cancellation: `(s + 1)/((s + 1)(s + 2))` is not
+//!   close to `1/(s + 2)` (call `minreal` first);
+//! - state-space models with the same dimensions, then A, B, C, D element-wise: this is not
+//!   invariant under a change of state coordinates (compare transfer functions for that);
+//! - gains field by field, equal infinities (`Ti = +∞`) equal; [`control::Gains`] of different
+//!   forms never close.
+//! ```
+//! use kendali::approx::{assert_relative_eq, relative_ne};
+//! use kendali::TransferFunction;
+//! let g = TransferFunction::new(&[2.0, 1.0], &[1.0, 3.0, 5.0, 1.0])?;
+//! let back = g.to_state_space()?.to_transfer_function(0, 0)?; // through A, B, C, D
+//! assert_relative_eq!(g, back, epsilon = 1e-12, max_relative = 1e-12);
+//! let h = TransferFunction::new(&[2.02, 1.0], &[1.0, 3.0, 5.0, 1.0])?;
+//! assert!(relative_ne!(g, h, max_relative = 1e-6));
+//! # Ok::<(), kendali::Error>(())
+//! ```
+//!
+//! # Saving and loading with `serde`
+//! With feature `serde`, models, controllers, gains and options, tuning results, step metrics
+//! and margins implement `Serialize` and `Deserialize`. Types with invariants are read back
+//! through their checked constructor, so invalid data (a zero denominator, matrices of the
+//! wrong size, limits the wrong way round) is a deserialisation error, never an invalid value.
+//! A [`Pid`] is written as its gains and options and read back reset, as [`Pid::new`] returns
+//! it. JSON has no infinity: `±∞` (an unbounded output limit, `Ti = +∞`, an infinite margin)
+//! is written as `"inf"`/`"-inf"`. The wire forms are listed in `src/serde_impls.rs`.
+//! ```
+//! # #[cfg(feature = "serde")] {
+//! use kendali::control::{Pid, PidOptions, StandardGains};
+//! let pid = Pid::new(StandardGains { kp: 2.0, ti: 0.5, td: 0.1 }, PidOptions::default())?;
+//! let saved = serde_json::to_string(&pid).unwrap();
+//! let loaded: Pid<f64> = serde_json::from_str(&saved).unwrap();
+//! assert_eq!(loaded, pid);
+//! let bad = r#"{"num":[1.0],"den":[0.0]}"#; // a zero denominator
+//! assert!(serde_json::from_str::<kendali::TransferFunction>(bad).is_err());
+//! # }
+//! # Ok::<(), kendali::Error>(())
+//! ```
 #![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(missing_docs)]
 #![warn(clippy::all)]
 
 pub mod error;
 pub use error::{Error, Result};
-pub(crate) mod format;
+pub mod format;
 
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod integrate;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use integrate::{Dopri5, Dopri5Options, OdeSystem, Rk4, Rodas4, Rodas4Options};
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod linearize;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use linearize::{linearize, trim, NonlinearModel, NumericModel};
 #[cfg(feature = "std")]
 pub(crate) mod linalg;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod plants;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod polynomial;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod simulate;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use polynomial::Polynomial;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod transfer_function;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use transfer_function::{FeedbackSign, TransferFunction, TransferFunctionMatrix, Zpk};
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod state_space;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use state_space::{Discretization, StateSpace};
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod response;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use response::TimeResponse;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod delay;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use delay::DelayedTransferFunction;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod design;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod matrix_equations;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod metrics;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use metrics::{IntegralCriteria, StepInfo, StepInfoOptions};
 
 pub mod control;
@@ -236,17 +310,30 @@ pub use control::{
 pub mod tuning;
 pub use tuning::Tuning;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod frequency;
 #[cfg(feature = "plot")]
+#[cfg_attr(docsrs, doc(cfg(feature = "plot")))]
 pub mod plot;
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod stability;
 
+/// approx, whose `AbsDiffEq`/`RelativeEq`/`UlpsEq` the model and gain types implement, so that
+/// `approx::assert_relative_eq!` compares them (see [`Polynomial`] for the conventions).
+pub use approx;
 /// nalgebra, whose `DMatrix`/`DVector` are in the public API (state-space matrices, gains),
 /// re-exported so users need not match its version by hand.
+#[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use nalgebra;
 /// num-complex, whose `Complex64` is in the public API (poles, zeros, frequency responses).
+#[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub use num_complex;
+mod approx_impls;
+#[cfg(feature = "serde")]
+mod serde_impls;
 
 /// The README's code blocks, compiled and run as doc-tests.
 #[cfg(all(doctest, feature = "std"))]

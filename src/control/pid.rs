@@ -105,6 +105,7 @@ use crate::error::{Error, Result};
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ParallelGains<T> {
     /// Proportional gain `Kp`.
     pub kp: T,
@@ -125,10 +126,19 @@ pub struct ParallelGains<T> {
 /// assert_eq!((p.kp, p.ki, p.kd), (2.0, 4.0, 0.5));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct StandardGains<T> {
     /// Controller gain `Kp`.
     pub kp: T,
     /// Integral (reset) time `Ti` in seconds, `> 0`; `+∞` for no integral action.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub ti: T,
     /// Derivative time `Td` in seconds, `≥ 0`.
     pub td: T,
@@ -143,10 +153,19 @@ pub struct StandardGains<T> {
 /// assert_eq!((s.kp, s.ti, s.td), (2.0, 4.0, 1.0));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct SeriesGains<T> {
     /// Series gain `Kp'`.
     pub kp: T,
     /// Series integral time `Ti'` in seconds, `> 0`; `+∞` for no integral action.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub ti: T,
     /// Series derivative time `Td'` in seconds, `≥ 0`.
     pub td: T,
@@ -162,6 +181,14 @@ pub struct SeriesGains<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub enum Gains<T> {
     /// Parallel form.
     Parallel(ParallelGains<T>),
@@ -476,6 +503,7 @@ impl<T: Float> Gains<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum DerivativeFilter<T> {
     /// No filter (`Tf = 0`); only valid with [`PidDiscretization::BackwardEuler`].
     None,
@@ -494,6 +522,7 @@ pub enum DerivativeFilter<T> {
 /// assert_ne!(aw, AntiWindup::<f64>::Clamping);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum AntiWindup<T> {
     /// The integral keeps integrating whatever the limits (windup).
     None,
@@ -515,6 +544,7 @@ pub enum AntiWindup<T> {
 /// assert_eq!(PidDiscretization::default(), PidDiscretization::BackwardEuler);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum PidDiscretization {
     /// `s → (z − 1)/h`; the derivative filter is stable only for `h < 2·Tf`.
     ForwardEuler,
@@ -535,6 +565,14 @@ pub enum PidDiscretization {
 /// assert!(o.output_max.is_infinite());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "T: num_traits::Float + serde::Serialize",
+        deserialize = "T: num_traits::Float + serde::Deserialize<'de>"
+    ))
+)]
 pub struct PidOptions<T> {
     /// Derivative filter; default `Ratio(10)` (`Tf = Td/10`).
     pub derivative_filter: DerivativeFilter<T>,
@@ -544,8 +582,10 @@ pub struct PidOptions<T> {
     /// 0 puts the derivative on the measurement.
     pub derivative_setpoint_weight: T,
     /// Lower output limit; default `−∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_min: T,
     /// Upper output limit; default `+∞`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_impls::float"))]
     pub output_max: T,
     /// Anti-windup; default [`AntiWindup::Clamping`] (acts only when a limit is finite).
     pub anti_windup: AntiWindup<T>,
@@ -582,6 +622,7 @@ impl<T: Float> Default for PidOptions<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PidOutput<T> {
     /// The limited output `u_k`.
     pub output: T,
@@ -622,6 +663,7 @@ impl<T: Float> PidOutput<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ContinuousCoefficients<T> {
     /// Numerator, descending powers of `s`.
     pub numerator: [T; 3],
@@ -643,6 +685,7 @@ pub struct ContinuousCoefficients<T> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DiscreteCoefficients<T> {
     /// Numerator `[n0, n1, n2]`.
     pub numerator: [T; 3],
@@ -1280,6 +1323,7 @@ impl<T: Float> Controller<T> for Pid<T> {
 
 /// # Analysis with transfer functions (feature `std`)
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 impl Pid<f64> {
     /// The continuous controller C(s) from error to output as a [`TransferFunction`](crate::TransferFunction)
     /// (set-point weights b = c = 1, no limits): see [`Pid::continuous_coefficients`]. With the
