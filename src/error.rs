@@ -90,7 +90,7 @@ pub enum Error {
     },
 
     /// Two systems with different sampling (continuous vs discrete, or different `Ts`) were combined.
-    #[error("sample times differ ({left:?} vs {right:?}; None = continuous): discretise both with the same Ts first")]
+    #[error("sample times differ ({} vs {}; None = continuous): discretise both with the same Ts first", SciOpt(*.left), SciOpt(*.right))]
     SampleTimeMismatch {
         /// Sample time of the left operand (`None` for continuous time).
         left: Option<f64>,
@@ -108,7 +108,7 @@ pub enum Error {
     },
 
     /// A scalar parameter is outside its valid range.
-    #[error("parameter {name} = {value} is invalid: {reason}")]
+    #[error("parameter {name} = {} is invalid: {reason}", Sci(*.value))]
     InvalidParameter {
         /// The parameter's name.
         name: &'static str,
@@ -155,7 +155,7 @@ pub enum Error {
     /// An identification gave a dead time `L ≤ 0`: the model line crosses the initial value
     /// at or before the step, so the FOPDT rules (which divide by `L`) do not apply. The
     /// computed values are carried so a caller can still report them.
-    #[error("{method} gives a dead time L = {dead_time} <= 0 (T = {time_constant}): the response is too fast at the start for this method; use another method or a model with lag, not dead time")]
+    #[error("{method} gives a dead time L = {} <= 0 (T = {}): the response is too fast at the start for this method; use another method or a model with lag, not dead time", Sci(*.dead_time), Sci(*.time_constant))]
     NonPositiveDeadTime {
         /// The identification method.
         method: &'static str,
@@ -166,7 +166,7 @@ pub enum Error {
     },
 
     /// Integration produced NaN or an infinity.
-    #[error("the state became non-finite at t = {t}: the model diverged or the step is too large")]
+    #[error("the state became non-finite at t = {}: the model diverged or the step is too large", Sci(*.t))]
     NonFiniteState {
         /// The time reached.
         t: f64,
@@ -174,7 +174,9 @@ pub enum Error {
 
     /// The adaptive step size fell below what floating point can resolve.
     #[error(
-        "step size underflow at t = {t} (h = {h}): the problem may be stiff; use a stiff method"
+        "step size underflow at t = {} (h = {}): the problem may be stiff; use a stiff method",
+        Sci(*.t),
+        Sci(*.h)
     )]
     StepSizeUnderflow {
         /// The time reached.
@@ -184,7 +186,7 @@ pub enum Error {
     },
 
     /// The integrator hit its step budget.
-    #[error("maximum number of steps ({max_steps}) reached at t = {t}: raise max_steps or use a stiff method")]
+    #[error("maximum number of steps ({max_steps}) reached at t = {}: raise max_steps or use a stiff method", Sci(*.t))]
     MaxStepsReached {
         /// The time reached.
         t: f64,
@@ -253,7 +255,7 @@ pub enum Error {
     },
 
     /// The time stamps of a record do not increase strictly.
-    #[error("time stamps must increase strictly, but t[{index}] = {value} does not exceed the sample before it: sort the record by time and remove repeated stamps")]
+    #[error("time stamps must increase strictly, but t[{index}] = {} does not exceed the sample before it: sort the record by time and remove repeated stamps", Sci(*.value))]
     NonIncreasingTime {
         /// The first offending index `k` (`t[k] <= t[k − 1]`).
         index: usize,
@@ -297,6 +299,58 @@ pub enum Error {
         /// The documented limit.
         limit: usize,
     },
+
+    // ---- issue 12, numeric half (polynomial, transfer function, state space, analysis) ----
+    /// A true result exceeds the range of f64 (about 1.8e308), so it cannot be returned as a
+    /// finite number: e.g. a product of polynomials with coefficients near 1e200, or the
+    /// roots of a polynomial whose coefficients over its leading one overflow.
+    #[error("{what} overflows f64 (a magnitude above 1.8e308): rescale the model (change the time or frequency unit) or its gains")]
+    Overflow {
+        /// Which result.
+        what: &'static str,
+    },
+
+    /// A result was computed but floating point lost its accuracy on the way (its error
+    /// estimate exceeds what the function documents), so it is refused rather than returned
+    /// wrong: e.g. roots of a high-degree polynomial that are not roots of any nearby one, or
+    /// a Routh table whose first-column signs are rounding noise.
+    #[error("{what} lost accuracy in floating point (relative error estimate {}): use a factored form (zpk or state space) or a lower order", Sci(*.estimate))]
+    LostAccuracy {
+        /// Which result.
+        what: &'static str,
+        /// The relative error estimate (≥ the documented tolerance; may be ∞).
+        estimate: f64,
+    },
+    // ---- end issue 12, numeric half ----
+}
+
+/// Formats a number for a message: plain for moderate magnitudes, otherwise in scientific
+/// notation with four significant digits (1e300 prints as `1.000e300`, not 301 digits).
+#[derive(Clone, Copy)]
+pub(crate) struct Sci(pub(crate) f64);
+
+impl core::fmt::Display for Sci {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let a = self.0.abs();
+        if self.0 == 0.0 || !a.is_finite() || (1e-4..1e6).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:.3e}", self.0)
+        }
+    }
+}
+
+/// [`Sci`] for an optional sample time (`None` prints as `None`).
+#[derive(Clone, Copy)]
+pub(crate) struct SciOpt(pub(crate) Option<f64>);
+
+impl core::fmt::Display for SciOpt {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.0 {
+            Some(v) => write!(f, "Some({})", Sci(v)),
+            None => f.write_str("None"),
+        }
+    }
 }
 
 /// Checks that every value is finite; `what` names the input in the error.
@@ -330,6 +384,33 @@ pub(crate) fn check_increasing(t: &[f64]) -> Result<()> {
 #[cfg(all(test, feature = "std"))]
 mod tests {
     use super::*;
+
+    #[test]
+    fn huge_and_tiny_numbers_print_in_scientific_notation() {
+        let e = Error::InvalidParameter {
+            name: "ts",
+            value: 1e300,
+            reason: "r",
+        };
+        assert_eq!(e.to_string(), "parameter ts = 1.000e300 is invalid: r");
+        let e = Error::NonIncreasingTime {
+            index: 1,
+            value: -1e-300,
+        };
+        assert!(e.to_string().contains("t[1] = -1.000e-300 "), "{e}");
+        assert!(Error::NonFiniteState { t: 0.5 }.to_string().contains("t = 0.5:"));
+        let e = Error::SampleTimeMismatch {
+            left: None,
+            right: Some(1e-12),
+        };
+        assert!(e.to_string().contains("(None vs Some(1.000e-12);"), "{e}");
+        assert!(Error::LostAccuracy {
+            what: "x",
+            estimate: f64::INFINITY
+        }
+        .to_string()
+        .contains("estimate inf)"));
+    }
 
     #[test]
     fn messages_say_what_to_do() {

@@ -26,8 +26,10 @@ mod roots;
 pub(crate) use bilinear::bilinear_image;
 pub(crate) use jw::{jw_abs2, jw_parts};
 pub(crate) use roots::{real_roots, robust_roots};
+pub use roots::MAX_ROOT_BACKWARD_ERROR;
 
 pub use display::PolynomialDisplay;
+pub use ops::MAX_POLYNOMIAL_DEGREE;
 
 use num_complex::Complex64;
 
@@ -134,7 +136,8 @@ impl Polynomial {
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite root; [`Error::InvalidParameter`] when the
     /// roots are not closed under conjugation (an imaginary coefficient part larger than
-    /// 1e-8 relative to the coefficient size).
+    /// 1e-8 relative to the coefficient size); [`Error::Overflow`] when a coefficient of
+    /// the product exceeds f64 (e.g. 200 roots at −100).
     ///
     /// # Examples
     /// ```
@@ -155,6 +158,11 @@ impl Polynomial {
             });
         }
         let c = complex_poly_from_roots(roots);
+        if c.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+            return Err(Error::Overflow {
+                what: "polynomial expanded from its roots",
+            });
+        }
         let scale = c.iter().map(|z| z.norm()).fold(1.0, f64::max);
         let worst = c.iter().map(|z| z.im.abs()).fold(0.0, f64::max);
         if worst > 1e-8 * scale {
@@ -170,7 +178,8 @@ impl Polynomial {
     /// The monic polynomial with the given real roots.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a non-finite root.
+    /// [`Error::NonFinite`] for a non-finite root; [`Error::Overflow`] when a coefficient of
+    /// the product exceeds f64.
     ///
     /// ```
     /// let p = kendali::Polynomial::from_real_roots(&[-1.0, -2.0])?;
@@ -186,7 +195,7 @@ impl Polynomial {
                 c[k] -= r * c[k - 1];
             }
         }
-        Ok(Self::from_vec_unchecked(c))
+        ops::checked("polynomial expanded from its roots", c)
     }
 }
 
@@ -292,7 +301,9 @@ impl Polynomial {
     /// Division with remainder: `self = q·divisor + r` with deg r < deg divisor.
     ///
     /// # Errors
-    /// [`Error::ZeroPolynomial`] when the divisor is zero.
+    /// [`Error::ZeroPolynomial`] when the divisor is zero; [`Error::Overflow`] when a
+    /// coefficient of the quotient or remainder exceeds f64 (a tiny leading divisor
+    /// coefficient).
     ///
     /// ```
     /// use kendali::Polynomial;
@@ -321,7 +332,10 @@ impl Polynomial {
             r[i] = 0.0;
         }
         let rem = r[(n - m + 1)..].to_vec();
-        Ok((Self::from_vec_unchecked(q), Self::from_vec_unchecked(rem)))
+        Ok((
+            ops::checked("quotient of a polynomial division", q)?,
+            ops::checked("remainder of a polynomial division", rem)?,
+        ))
     }
 
     /// The polynomial divided by its leading coefficient.
@@ -352,7 +366,8 @@ impl Polynomial {
     /// Every coefficient multiplied by `k`.
     ///
     /// # Panics
-    /// If `k` is not finite.
+    /// If `k` is not finite, or a product overflows f64 ([`Polynomial::try_scale`] returns
+    /// an error instead).
     #[must_use]
     #[track_caller]
     pub fn scale(&self, k: f64) -> Self {
@@ -360,7 +375,30 @@ impl Polynomial {
             k.is_finite(),
             "Polynomial::scale needs a finite factor, got {k}"
         );
-        Self::from_vec_unchecked(self.coeffs.iter().map(|c| c * k).collect())
+        match self.try_scale(k) {
+            Ok(p) => p,
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    /// Every coefficient multiplied by `k`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `k`; [`Error::Overflow`] when a product exceeds
+    /// f64.
+    ///
+    /// ```
+    /// let p = kendali::Polynomial::new(&[1.0, 2.0])?;
+    /// assert_eq!(p.try_scale(3.0)?.coeffs(), &[3.0, 6.0]);
+    /// assert!(p.try_scale(1e308)?.try_scale(10.0).is_err());
+    /// # Ok::<(), kendali::Error>(())
+    /// ```
+    pub fn try_scale(&self, k: f64) -> Result<Self> {
+        check_finite("scale factor", &[k])?;
+        ops::checked(
+            "scaled polynomial",
+            self.coeffs.iter().map(|c| c * k).collect(),
+        )
     }
 
     /// Every coefficient divided by `d` (no finiteness check: for normalisation by a
@@ -372,7 +410,8 @@ impl Polynomial {
     /// p(a·s) — substitutes a·s for s (frequency scaling).
     ///
     /// # Panics
-    /// If `a` is not finite.
+    /// If `a` is not finite, or a coefficient overflows f64
+    /// ([`Polynomial::try_scale_variable`] returns an error instead).
     #[must_use]
     #[track_caller]
     pub fn scale_variable(&self, a: f64) -> Self {
@@ -380,14 +419,38 @@ impl Polynomial {
             a.is_finite(),
             "Polynomial::scale_variable needs a finite factor, got {a}"
         );
+        match self.try_scale_variable(a) {
+            Ok(p) => p,
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    /// p(a·s) — substitutes a·s for s (frequency scaling).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `a`; [`Error::Overflow`] when a coefficient
+    /// cₖ·aᵏ exceeds f64.
+    ///
+    /// ```
+    /// let p = kendali::Polynomial::new(&[1.0, 2.0, 3.0])?;
+    /// assert_eq!(p.try_scale_variable(2.0)?.coeffs(), &[4.0, 4.0, 3.0]);
+    /// assert!(p.try_scale_variable(1e200).is_err());
+    /// # Ok::<(), kendali::Error>(())
+    /// ```
+    pub fn try_scale_variable(&self, a: f64) -> Result<Self> {
+        check_finite("variable scale factor", &[a])?;
         let n = self.degree();
-        let c = self
-            .coeffs
-            .iter()
-            .enumerate()
-            .map(|(i, &c)| c * a.powi((n - i) as i32))
-            .collect();
-        Self::from_vec_unchecked(c)
+        // aᵏ built by repeated multiplication from the constant term up; a zero coefficient
+        // stays zero even where aᵏ overflows (0·∞ would be NaN)
+        let mut c = self.coeffs.clone();
+        let mut power = 1.0;
+        for i in (0..=n).rev() {
+            if c[i] != 0.0 {
+                c[i] *= power;
+            }
+            power *= a;
+        }
+        ops::checked("polynomial with a scaled variable", c)
     }
 
     /// The number of exact zero coefficients at the low end: the multiplicity of the root s = 0.

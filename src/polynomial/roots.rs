@@ -24,9 +24,21 @@ impl Polynomial {
     /// of the algorithm; keep repeated poles in factored (zpk or state-space) form when that
     /// matters. Coefficient form also loses accuracy quickly with degree (beyond ~10).
     ///
+    /// # Checked accuracy
+    /// Every returned root `z` is checked to be a root of a nearby polynomial: its relative
+    /// backward error η(z) = |p(z)| / Σ|aₖ|·|z|ᵏ (Higham, *Accuracy and Stability of Numerical
+    /// Algorithms*, 2nd ed., §5.1) must not exceed [`MAX_ROOT_BACKWARD_ERROR`]. At high degree
+    /// (hundreds) the eigenvalues of the companion matrix can violate this, and then the roots
+    /// are refused with [`Error::LostAccuracy`] rather than returned as roots. A small η does
+    /// not make a root accurate (see *Accuracy* above for clusters); it makes it a root.
+    ///
     /// # Errors
     /// [`Error::ZeroPolynomial`] for the zero polynomial (every point is a root);
-    /// [`Error::NotConverged`] if the eigenvalue iteration fails (not seen in practice).
+    /// [`Error::Overflow`] when the coefficients over the leading one exceed f64 (roots that
+    /// span more than the range of f64); [`Error::LostAccuracy`] when a computed root fails
+    /// the backward-error check; [`Error::NotConverged`] if the eigenvalue iteration fails
+    /// (not seen in practice). The work is O(n³) in the degree n, bounded by the size of the
+    /// input.
     ///
     /// # Examples
     /// ```
@@ -38,7 +50,9 @@ impl Polynomial {
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn roots(&self) -> Result<Vec<Complex64>> {
-        self.roots_with(true)
+        let r = self.roots_with(true)?;
+        check_backward_error(self, &r)?;
+        Ok(r)
     }
 
     /// [`Polynomial::roots`], with the Newton polishing of every root optional (callers that
@@ -53,6 +67,11 @@ impl Polynomial {
         let c = &self.coeffs[..self.coeffs.len() - k];
         let lead = c[0];
         let monic: Vec<f64> = c.iter().map(|v| v / lead).collect();
+        if monic.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Overflow {
+                what: "polynomial coefficients over the leading one (for its roots)",
+            });
+        }
         let n = monic.len() - 1;
         let mut roots = vec![Complex64::new(0.0, 0.0); k];
         match n {
@@ -76,6 +95,64 @@ impl Polynomial {
             }
         }
         Ok(roots)
+    }
+}
+
+/// Largest relative backward error η(z) = |p(z)| / Σ|aₖ|·|z|ᵏ accepted for a root returned
+/// by [`Polynomial::roots`]: 1e-8, about 10⁸ ulps (a backward-stable root finder gives a few
+/// ulps times the degree; a value above this means the computed number is not a root of any
+/// polynomial within 1e-8 relative of the given one).
+pub const MAX_ROOT_BACKWARD_ERROR: f64 = 1e-8;
+
+/// The relative backward error of `z` as a root of `p` (Higham §5.1), evaluated on the
+/// reversed polynomial at 1/z for |z| > 1 so that neither sum overflows.
+pub(crate) fn backward_error(p: &Polynomial, z: Complex64) -> f64 {
+    let c = p.coeffs();
+    let big = c.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    if big == 0.0 {
+        return 0.0;
+    }
+    let r = z.norm();
+    if !r.is_finite() {
+        return f64::INFINITY;
+    }
+    let (w, coeffs): (Complex64, Box<dyn Iterator<Item = &f64>>) = if r > 1.0 {
+        (z.inv(), Box::new(c.iter().rev()))
+    } else {
+        (z, Box::new(c.iter()))
+    };
+    let wr = w.norm();
+    let mut value = Complex64::new(0.0, 0.0);
+    let mut size = 0.0;
+    for &a in coeffs {
+        let a = a / big;
+        value = value * w + a;
+        size = size * wr + a.abs();
+    }
+    if size == 0.0 {
+        return if value.norm() == 0.0 { 0.0 } else { f64::INFINITY };
+    }
+    let eta = value.norm() / size;
+    if eta.is_nan() {
+        f64::INFINITY
+    } else {
+        eta
+    }
+}
+
+/// [`Error::LostAccuracy`] unless every root passes [`MAX_ROOT_BACKWARD_ERROR`].
+pub(crate) fn check_backward_error(p: &Polynomial, roots: &[Complex64]) -> Result<()> {
+    let worst = roots
+        .iter()
+        .map(|&z| backward_error(p, z))
+        .fold(0.0, f64::max);
+    if worst <= MAX_ROOT_BACKWARD_ERROR {
+        Ok(())
+    } else {
+        Err(Error::LostAccuracy {
+            what: "polynomial roots (companion-matrix eigenvalues)",
+            estimate: worst,
+        })
     }
 }
 

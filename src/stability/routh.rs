@@ -48,6 +48,10 @@ use num_complex::Complex64;
 
 use crate::{Error, Polynomial, Result};
 
+/// Largest relative rounding-error bound of a first-column entry accepted by
+/// [`RouthTable::new`] (0.5: beyond it the entry's sign is not determined by the data).
+pub const ROUTH_MAX_RELATIVE_ERROR: f64 = 0.5;
+
 /// Relative cancellation threshold below which a Routh entry counts as zero.
 pub(crate) const ROUTH_ZERO_TOL: f64 = 1e-9;
 
@@ -230,14 +234,29 @@ pub struct RouthTable {
     zero_rows: Vec<usize>,
     auxiliary: Option<Polynomial>,
     aux_row: Option<usize>,
+    /// The worst first-column relative error bound, when it reaches
+    /// [`ROUTH_MAX_RELATIVE_ERROR`].
+    lost_accuracy: Option<f64>,
 }
 
 /// # Construction
 impl RouthTable {
     /// The Routh array of `p`.
     ///
+    /// # Accuracy
+    /// Alongside the entries, a first-order bound on their rounding error is propagated
+    /// through the recursion (each entry's error from the errors of the four it is formed
+    /// from, plus one rounding per operation; the standard model of Higham, *Accuracy and
+    /// Stability of Numerical Algorithms*, §2.2). If a first-column entry's bound reaches
+    /// [`ROUTH_MAX_RELATIVE_ERROR`] of its magnitude its sign is not determined by the
+    /// coefficients and the table is refused: high-degree polynomials such as (s + 1)⁵⁰ lose
+    /// the first column's signs to cancellation, and a count from them would be wrong. The
+    /// bound is followed until the first ε replacement or row of zeros.
+    ///
     /// # Errors
-    /// [`Error::ZeroPolynomial`] for the zero polynomial.
+    /// [`Error::ZeroPolynomial`] for the zero polynomial; [`Error::LostAccuracy`] when the
+    /// sign of a first-column entry is within its rounding error (see *Accuracy*). The work
+    /// and memory are O(n²) in the degree n (the size of the input).
     ///
     /// # Examples
     /// ```
@@ -254,7 +273,14 @@ impl RouthTable {
                 what: "polynomial of the Routh table",
             });
         }
-        Ok(Self::build(p.coeffs()))
+        let t = Self::build(p.coeffs());
+        match t.lost_accuracy {
+            Some(estimate) => Err(Error::LostAccuracy {
+                what: "Routh table (the sign of a first-column entry is within its rounding error)",
+                estimate,
+            }),
+            None => Ok(t),
+        }
     }
 
     /// The Routh array from coefficients in descending powers (leading zeros are trimmed).
@@ -304,7 +330,7 @@ impl RouthTable {
     }
 
     fn build_unit(coeffs: &[f64]) -> Self {
-        let cleaned = clean_coefficients(coeffs);
+        let (cleaned, dropped) = clean_coefficients(coeffs);
         let coeffs = &cleaned[..];
         let n = coeffs.len() - 1;
         let len = 2 * n + 8;
@@ -320,8 +346,19 @@ impl RouthTable {
         let mut zero_rows = Vec::new();
         let mut auxiliary = None;
         let mut aux_row = None;
+        // absolute rounding-error bounds of the entries (while every entry is a constant)
+        let u = f64::EPSILON / 2.0;
+        let mut bounds: Vec<Vec<f64>> = vec![vec![0.0; rows[0].len()], vec![0.0; n / 2 + 1]];
+        let mut tracking = true;
+        // a dropped coefficient far above rounding level changes the polynomial
+        let mut worst: f64 = if dropped > 64.0 * coeffs.len() as f64 * f64::EPSILON {
+            f64::INFINITY
+        } else {
+            0.0
+        };
         for i in 1..=n {
             let row_len = (n - i) / 2 + 1;
+            let mut pending: Option<(f64, Vec<bool>)> = None;
             let mut row: Vec<Series> = if i == 1 {
                 (0..row_len)
                     .map(|j| Series::constant(coeffs.get(1 + 2 * j).copied().unwrap_or(0.0)))
@@ -329,6 +366,35 @@ impl RouthTable {
             } else {
                 let a = &rows[i - 2];
                 let b = &rows[i - 1];
+                tracking = tracking && a.iter().chain(b).all(|e| e.order == 0 && e.c.len() <= 1);
+                if tracking {
+                    let val = |r: &[Series], j: usize| r.get(j).map_or(0.0, Series::limit);
+                    let (da, db) = (&bounds[i - 2], &bounds[i - 1]);
+                    let dev = |r: &[f64], j: usize| r.get(j).copied().unwrap_or(0.0);
+                    let (a0, b0) = (val(a, 0), val(b, 0));
+                    // bound of each numerator relative to its two products: above
+                    // ROUTH_ZERO_TOL, the cancellation-to-zero test cannot be trusted
+                    let mut noisy_zero = vec![false; row_len];
+                    let big_of = |r: &[Series]| r.iter().map(|e| e.limit().abs()).fold(0.0, f64::max);
+                    let row_scale = b0.abs() * big_of(a) + a0.abs() * big_of(b);
+                    let row_bounds: Vec<f64> = (0..row_len)
+                        .map(|j| {
+                            let (a1, b1) = (val(a, j + 1), val(b, j + 1));
+                            let (p1, p2) = ((b0 * a1).abs(), (a0 * b1).abs());
+                            let c = (b0 * a1 - a0 * b1) / b0;
+                            let num = a1.abs() * db[0]
+                                + b0.abs() * dev(da, j + 1)
+                                + b1.abs() * da[0]
+                                + a0.abs() * dev(db, j + 1)
+                                + 2.0 * u * (p1 + p2);
+                            noisy_zero[j] = !(num <= ROUTH_ZERO_TOL * (p1 + p2).max(row_scale));
+                            num / b0.abs() + c.abs() * (db[0] / b0.abs() + u)
+                        })
+                        .collect();
+                    let c0 = (b0 * val(a, 1) - a0 * val(b, 1)) / b0;
+                    pending = Some((row_bounds[0] / c0.abs(), noisy_zero));
+                    bounds.push(row_bounds);
+                }
                 let b0inv = b[0].inv(len);
                 (0..row_len)
                     .map(|j| {
@@ -362,9 +428,27 @@ impl RouthTable {
                     })
                     .collect();
             }
+            // a kept first-column entry must have a determined sign; an entry the
+            // cancellation test set to zero (then handled exactly by ε or an auxiliary row)
+            // must be zero beyond its rounding error
+            if let Some((rel, noisy_zero)) = pending {
+                let lost = if zero_rows.contains(&i) {
+                    noisy_zero.iter().any(|&z| z)
+                } else if row[0].is_zero() {
+                    noisy_zero[0]
+                } else {
+                    !(rel < ROUTH_MAX_RELATIVE_ERROR)
+                };
+                if lost {
+                    worst = worst.max(if rel.is_nan() { f64::INFINITY } else { rel });
+                }
+            }
             if row[0].is_zero() {
                 epsilon_rows.push(i);
                 row[0] = Series::epsilon();
+            }
+            if !(epsilon_rows.is_empty() && zero_rows.is_empty()) {
+                tracking = false;
             }
             rows.push(row);
         }
@@ -375,6 +459,7 @@ impl RouthTable {
             zero_rows,
             auxiliary,
             aux_row,
+            lost_accuracy: (worst > 0.0).then_some(worst),
         }
     }
 }
@@ -505,11 +590,12 @@ impl RouthTable {
 /// α = (|a₀|/|aₙ|)^(1/n) that balances the end coefficients, any |aₖ|·αᵏ below 1e-13 of the
 /// largest scaled coefficient is dropped. The test is invariant under frequency scaling, so
 /// legitimately small coefficients of polynomials with widely spread roots are kept.
-fn clean_coefficients(c: &[f64]) -> Vec<f64> {
+/// Also returns the largest dropped scaled coefficient relative to the largest (0 if none).
+fn clean_coefficients(c: &[f64]) -> (Vec<f64>, f64) {
     let n = c.len() - 1;
     let (lead, last) = (c[0].abs(), c[n].abs());
     if n == 0 || last == 0.0 {
-        return c.to_vec();
+        return (c.to_vec(), 0.0);
     }
     let alpha = (last / lead).powf(1.0 / n as f64);
     let scaled: Vec<f64> = c
@@ -519,12 +605,19 @@ fn clean_coefficients(c: &[f64]) -> Vec<f64> {
         .collect();
     let big = scaled.iter().copied().fold(0.0, f64::max);
     if !(big.is_finite() && big > 0.0) {
-        return c.to_vec();
+        return (c.to_vec(), 0.0);
     }
-    c.iter()
-        .zip(&scaled)
-        .map(|(&a, &s)| if s <= 1e-13 * big { 0.0 } else { a })
-        .collect()
+    // noise relative to the largest coefficient *and* to its neighbours: an exact small
+    // coefficient beside small ones (the s⁹⁹ term of (s + 1)¹⁰⁰ beside 1 and 4950) is data
+    let noise = |k: usize| {
+        let near = scaled[k.saturating_sub(1)].max(scaled[(k + 1).min(n)]);
+        scaled[k] <= 1e-13 * big && scaled[k] <= 1e-13 * near
+    };
+    let dropped = (0..=n)
+        .filter(|&k| noise(k))
+        .fold(0.0, |m: f64, k| m.max(scaled[k] / big));
+    let kept = (0..=n).map(|k| if noise(k) { 0.0 } else { c[k] }).collect();
+    (kept, dropped)
 }
 
 /// Formats a number like C's `%g` with `sig` significant digits.
@@ -757,12 +850,12 @@ mod tests {
 
     #[test]
     fn noise_coefficients_are_dropped_scale_invariantly() {
-        assert_eq!(clean_coefficients(&[1.0, 1e-17, 2.0]), vec![1.0, 0.0, 2.0]);
+        assert_eq!(clean_coefficients(&[1.0, 1e-17, 2.0]).0, vec![1.0, 0.0, 2.0]);
         // (s + 1e-16)(s + 1): small but genuine.
         let c = [1.0, 1.0 + 1e-16, 1e-16];
-        assert_eq!(clean_coefficients(&c), c.to_vec());
+        assert_eq!(clean_coefficients(&c).0, c.to_vec());
         // Frequency scaling does not change the verdict: p(1000 s).
-        assert_eq!(clean_coefficients(&[1e6, 1e-14, 2.0]), vec![1e6, 0.0, 2.0]);
+        assert_eq!(clean_coefficients(&[1e6, 1e-14, 2.0]).0, vec![1e6, 0.0, 2.0]);
     }
 
     #[test]

@@ -351,15 +351,21 @@ impl StateSpace {
     /// assert_eq!(ss.observability_rank(), 2);
     /// # Ok::<(), kendali::Error>(())
     /// ```
+    ///
+    /// The rank is computed on a scaled Krylov matrix [B̂, Â·B̂, …] with Â = A/max|A| and each
+    /// block divided by its largest entry (a column scaling, which leaves the rank unchanged),
+    /// so entries near 1e±300 neither overflow nor underflow; the singular values come from
+    /// the crate's bounded one-sided Jacobi SVD (at most 60 sweeps).
     #[must_use]
     pub fn controllability_rank(&self) -> usize {
-        numerical_rank(&self.controllability_matrix())
+        numerical_rank(&scaled_krylov(&self.a, &self.b))
     }
 
-    /// The rank of the observability matrix.
+    /// The rank of the observability matrix (computed as the controllability rank of
+    /// (Aᵀ, Cᵀ), with the same scaling).
     #[must_use]
     pub fn observability_rank(&self) -> usize {
-        numerical_rank(&self.observability_matrix())
+        numerical_rank(&scaled_krylov(&self.a.transpose(), &self.c.transpose()))
     }
 
     /// True if the model is controllable (full-rank controllability matrix).
@@ -375,11 +381,42 @@ impl StateSpace {
     }
 }
 
+/// A matrix divided by its largest absolute entry (unchanged if that is 0).
+fn unit_scaled(m: DMatrix<f64>) -> DMatrix<f64> {
+    let big = m.amax();
+    if big > 0.0 && big.is_finite() {
+        m / big
+    } else {
+        m
+    }
+}
+
+/// [B, A·B, …, Aⁿ⁻¹·B] up to a column scaling that keeps every entry at most 1 in magnitude.
+fn scaled_krylov(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let (n, m) = (a.nrows(), b.ncols());
+    let a = unit_scaled(a.clone());
+    let mut w = DMatrix::zeros(n, n * m);
+    let mut blk = unit_scaled(b.clone());
+    for k in 0..n {
+        w.view_mut((0, k * m), (n, m)).copy_from(&blk);
+        blk = unit_scaled(&a * blk);
+    }
+    w
+}
+
 fn numerical_rank(m: &DMatrix<f64>) -> usize {
     if m.is_empty() {
         return 0;
     }
-    let sv = m.singular_values();
+    if m.iter().any(|v| !v.is_finite()) {
+        // not reached for the scaled Krylov matrices of a validated model
+        return 0;
+    }
+    let sv: Vec<f64> = match crate::linalg::sorted_svd(m, false, false) {
+        Ok((_, sv, _)) => sv,
+        // finite input: nalgebra's SVD neither panics nor loops here
+        Err(_) => m.singular_values().iter().copied().collect(),
+    };
     let smax = sv.iter().fold(0.0f64, |a, &v| a.max(v));
     let tol = m.nrows().max(m.ncols()) as f64 * f64::EPSILON * smax;
     sv.iter().filter(|&&s| s > tol).count()

@@ -43,7 +43,7 @@ impl TransferFunction {
     /// # Errors
     /// [`Error::SampleTimeMismatch`] for different sample times; [`Error::ZeroPolynomial`] when the
     /// closed-loop denominator vanishes identically (an algebraic loop such as G = H = 1 with
-    /// positive feedback).
+    /// positive feedback); [`Error::Overflow`] when a coefficient exceeds f64.
     ///
     /// # Examples
     /// ```
@@ -55,19 +55,22 @@ impl TransferFunction {
     /// ```
     pub fn feedback(&self, h: &TransferFunction, sign: FeedbackSign) -> Result<TransferFunction> {
         let ts = self.try_mul(h)?.ts;
-        let num = &self.num * &h.den;
-        let loop_num = &self.num * &h.num;
-        let dd = &self.den * &h.den;
+        const WHAT: &str = "closed loop of transfer functions";
+        let over = |_| Error::Overflow { what: WHAT };
+        let num = self.num.try_mul(&h.den).map_err(over)?;
+        let loop_num = self.num.try_mul(&h.num).map_err(over)?;
+        let dd = self.den.try_mul(&h.den).map_err(over)?;
         let den = match sign {
-            FeedbackSign::Negative => &dd + &loop_num,
-            FeedbackSign::Positive => &dd - &loop_num,
-        };
+            FeedbackSign::Negative => dd.try_add(&loop_num),
+            FeedbackSign::Positive => dd.try_sub(&loop_num),
+        }
+        .map_err(over)?;
         if den.is_zero() {
             return Err(Error::ZeroPolynomial {
                 what: "closed-loop denominator (algebraic loop)",
             });
         }
-        Ok(Self::from_parts(num, den, ts))
+        Self::from_parts_checked(WHAT, num, den, ts)
     }
 
     /// Unity negative feedback: G/(1 + G).
@@ -93,16 +96,26 @@ impl TransferFunction {
     /// python-control's default tolerance is about 1e-8 (its `minreal` uses `sqrt(eps)`).
     ///
     /// # Errors
-    /// Only [`Error::NotConverged`] from root finding.
+    /// [`Error::InvalidParameter`] unless `tol` is finite and ≥ 0; the errors of
+    /// [`Polynomial::roots`] (root finding) and [`Error::Overflow`] when the rebuilt
+    /// polynomials overflow f64.
     ///
     /// ```
     /// use kendali::TransferFunction as Tf;
+    /// assert!(Tf::new(&[1.0], &[1.0, 1.0])?.minreal(-1.0).is_err());
     /// let g = Tf::new(&[1.0, 1.0], &[1.0, 3.0, 2.0])?.minreal(1e-8)?; // (s+1)/((s+1)(s+2))
     /// assert_eq!(g.den().coeffs().len(), 2);
     /// assert!((g.den().coeffs()[1] - 2.0).abs() < 1e-12);
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn minreal(&self, tol: f64) -> Result<TransferFunction> {
+        if !(tol.is_finite() && tol >= 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "minreal tolerance",
+                value: tol,
+                reason: "must be finite and >= 0 (relative distance of a pole-zero pair; python-control uses about 1e-8)",
+            });
+        }
         if self.num.is_zero() {
             return Ok(TransferFunction {
                 num: Polynomial::zero(),
@@ -127,9 +140,9 @@ impl TransferFunction {
             }
         }
         let k = self.num.leading() / self.den.leading();
-        let num = Polynomial::from_roots(&pair_up(zeros))?.scale(k);
+        let num = Polynomial::from_roots(&pair_up(zeros))?.try_scale(k)?;
         let den = Polynomial::from_roots(&pair_up(kept_poles))?;
-        Ok(Self::from_parts(num, den, self.ts))
+        Self::from_parts_checked("minimal realisation of a transfer function", num, den, self.ts)
     }
 }
 

@@ -139,6 +139,22 @@ impl TransferFunction {
         }
     }
 
+    /// [`TransferFunction::from_parts`] for computed polynomials: [`Error::Overflow`] when
+    /// normalising by the leading denominator coefficient overflows.
+    pub(crate) fn from_parts_checked(
+        what: &'static str,
+        num: Polynomial,
+        den: Polynomial,
+        ts: Option<f64>,
+    ) -> Result<Self> {
+        let tf = Self::from_parts(num, den, ts);
+        if tf.num.coeffs().iter().chain(tf.den.coeffs()).all(|c| c.is_finite()) {
+            Ok(tf)
+        } else {
+            Err(Error::Overflow { what })
+        }
+    }
+
     /// The constant (static gain) transfer function `k`, continuous time.
     ///
     /// # Panics

@@ -4,6 +4,8 @@
 //! ([`TransferFunction::try_add`] etc.) return an error for mismatched sample times; the
 //! operators panic on it instead (combining a continuous and a discrete model in an
 //! expression is a programmer error). A static gain (order 0) combines with either domain.
+//! A result whose coefficients overflow f64 is [`Error::Overflow`] from the `try_` forms
+//! (and a panic with that message from the operators).
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -30,7 +32,8 @@ impl TransferFunction {
     /// `self + other` (parallel connection).
     ///
     /// # Errors
-    /// [`Error::SampleTimeMismatch`] unless both have the same sample time (or one is a static gain).
+    /// [`Error::SampleTimeMismatch`] unless both have the same sample time (or one is a static
+    /// gain); [`Error::Overflow`] when a coefficient of the result exceeds f64.
     ///
     /// ```
     /// use kendali::TransferFunction as Tf;
@@ -40,15 +43,17 @@ impl TransferFunction {
     /// ```
     pub fn try_add(&self, other: &TransferFunction) -> Result<TransferFunction> {
         let ts = combine_ts(self, other)?;
+        const WHAT: &str = "sum of transfer functions";
+        let over = |_| Error::Overflow { what: WHAT };
         if self.den == other.den {
-            return Ok(Self::from_parts(
-                &self.num + &other.num,
-                self.den.clone(),
-                ts,
-            ));
+            let num = self.num.try_add(&other.num).map_err(over)?;
+            return Self::from_parts_checked(WHAT, num, self.den.clone(), ts);
         }
-        let num = &(&self.num * &other.den) + &(&other.num * &self.den);
-        Ok(Self::from_parts(num, &self.den * &other.den, ts))
+        let num = (self.num.try_mul(&other.den).map_err(over)?)
+            .try_add(&other.num.try_mul(&self.den).map_err(over)?)
+            .map_err(over)?;
+        let den = self.den.try_mul(&other.den).map_err(over)?;
+        Self::from_parts_checked(WHAT, num, den, ts)
     }
 
     /// `self − other`.
@@ -66,11 +71,11 @@ impl TransferFunction {
     /// As [`TransferFunction::try_add`].
     pub fn try_mul(&self, other: &TransferFunction) -> Result<TransferFunction> {
         let ts = combine_ts(self, other)?;
-        Ok(Self::from_parts(
-            &self.num * &other.num,
-            &self.den * &other.den,
-            ts,
-        ))
+        const WHAT: &str = "product of transfer functions";
+        let over = |_| Error::Overflow { what: WHAT };
+        let num = self.num.try_mul(&other.num).map_err(over)?;
+        let den = self.den.try_mul(&other.den).map_err(over)?;
+        Self::from_parts_checked(WHAT, num, den, ts)
     }
 
     /// `self ÷ other`.
@@ -84,11 +89,11 @@ impl TransferFunction {
                 what: "divisor transfer function",
             });
         }
-        Ok(Self::from_parts(
-            &self.num * &other.den,
-            &self.den * &other.num,
-            ts,
-        ))
+        const WHAT: &str = "quotient of transfer functions";
+        let over = |_| Error::Overflow { what: WHAT };
+        let num = self.num.try_mul(&other.den).map_err(over)?;
+        let den = self.den.try_mul(&other.num).map_err(over)?;
+        Self::from_parts_checked(WHAT, num, den, ts)
     }
 }
 
@@ -214,6 +219,14 @@ mod tests {
         );
         assert_eq!((2.0 * &d).sample_time(), Some(0.1));
         assert!(c.try_div(&TransferFunction::gain(0.0)).is_err());
+    }
+
+    #[test]
+    fn overflow_is_an_error() {
+        let g = TransferFunction::new(&[1e200], &[1.0, 1.0]).unwrap();
+        assert!(matches!(g.try_mul(&g), Err(Error::Overflow { .. })));
+        let h = TransferFunction::new(&[1e300], &[1.0, 2.0]).unwrap();
+        assert!(matches!(h.try_add(&g), Err(Error::Overflow { .. })));
     }
 
     #[test]

@@ -180,12 +180,14 @@ impl TransferFunctionMatrix {
         let entries = self
             .entries
             .iter()
-            .map(|tf| TransferFunction {
-                num: tf.num.scale(k),
-                den: tf.den.clone(),
-                ts: tf.ts,
+            .map(|tf| {
+                Ok(TransferFunction {
+                    num: tf.num.try_scale(k)?,
+                    den: tf.den.clone(),
+                    ts: tf.ts,
+                })
             })
-            .collect();
+            .collect::<Result<Vec<_>>>()?;
         finish(entries, self.outputs, self.inputs, self.ts)
     }
 
@@ -472,7 +474,7 @@ mod tests {
     #[test]
     fn overflow_and_mismatch_are_errors() {
         let big = TransferFunctionMatrix::from(Tf::new(&[1e300], &[1.0, 1.0]).unwrap());
-        assert!(matches!(big.try_scale(1e10), Err(Error::NonFinite { .. })));
+        assert!(matches!(big.try_scale(1e10), Err(Error::Overflow { .. })));
         let g = TransferFunctionMatrix::identity(2, None).unwrap();
         assert!(matches!(
             g.feedback(
