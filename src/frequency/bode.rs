@@ -28,7 +28,10 @@ use crate::{Error, Result, TransferFunction};
 /// `n` points from 10^`start` to 10^`stop`, equally spaced in log₁₀ (numpy's `logspace`).
 ///
 /// # Panics
-/// If `n < 2`.
+/// If `n < 2`, if `n` exceeds [`MAX_GRID_POINTS`](crate::response::MAX_GRID_POINTS)
+/// (checked before allocating, so an absurd count is a message, not an abort), or if `start`
+/// or `stop` is not finite or 10^start, 10^stop is not a finite positive number (|exponent|
+/// above about 307).
 ///
 /// ```
 /// let w = kendali::frequency::logspace(-1.0, 1.0, 3);
@@ -38,6 +41,18 @@ use crate::{Error, Result, TransferFunction};
 #[track_caller]
 pub fn logspace(start: f64, stop: f64, n: usize) -> Vec<f64> {
     assert!(n >= 2, "logspace needs at least two points");
+    let limit = crate::response::MAX_GRID_POINTS;
+    assert!(
+        n <= limit,
+        "logspace: {n} points exceeds the limit {limit} (response::MAX_GRID_POINTS)"
+    );
+    for (name, e) in [("start", start), ("stop", stop)] {
+        let v = 10f64.powf(e);
+        assert!(
+            e.is_finite() && v.is_finite() && v > 0.0,
+            "logspace: 10^{name} must be a finite positive frequency, got 10^{e:e}"
+        );
+    }
     (0..n)
         .map(|i| 10f64.powf(start + (stop - start) * i as f64 / (n - 1) as f64))
         .collect()

@@ -298,7 +298,7 @@ pub fn disk_margin(l: &TransferFunction, skew: f64) -> Result<DiskMargin> {
     // validate σ before any work
     DiskMargin::from_alpha(0.0, skew, f64::NAN)?;
     let (n, d) = (l.num(), l.den());
-    let closed = n + d; // numerator of 1 + L
+    let closed = n.try_add(d)?; // numerator of 1 + L
     if closed.is_zero() || closed.degree() < d.degree() {
         // 1 + L ≡ 0, or 1 + L(∞) = 0: S is not proper, the loop is ill-posed.
         return Ok(DiskMargin::unstable(skew));

@@ -349,7 +349,7 @@ fn dedup(v: &mut Vec<f64>) {
 fn phase_crossings(f: &Frame) -> Result<Vec<f64>> {
     let (nr, ni) = jw_parts(&f.num);
     let (dr, di) = jw_parts(&f.den);
-    let h = &(&ni * &dr) - &(&nr * &di);
+    let h = ni.try_mul(&dr)?.try_sub(&nr.try_mul(&di)?)?;
     let im = |x: f64| {
         let s = Complex64::new(0.0, x);
         (f.num.eval_complex(s) * f.den.eval_complex(s).conj()).im
@@ -365,7 +365,7 @@ fn phase_crossings(f: &Frame) -> Result<Vec<f64>> {
 
 /// Frame frequencies x > 0 where |L(jx)| = 1: |N|² − |D|², a polynomial in x².
 pub(super) fn gain_crossings(f: &Frame) -> Result<Vec<f64>> {
-    let p = &jw_abs2(&f.num) - &jw_abs2(&f.den);
+    let p = jw_abs2(&f.num)?.try_sub(&jw_abs2(&f.den)?)?;
     let g = |x: f64| {
         let s = Complex64::new(0.0, x);
         f.num.eval_complex(s).norm() - f.den.eval_complex(s).norm()
@@ -386,11 +386,15 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
     // roots are spurious extrema (far out where |1 + L| → 1 is flat).
     let (nr, ni) = jw_parts(&f.num);
     let (dr, di) = jw_parts(&f.den);
-    let a = &(&dr * &dr) + &(&di * &di);
-    let c = &(&(&nr * &nr) + &(&ni * &ni)) + &(&(&nr * &dr) + &(&ni * &di)).scale(2.0);
-    let t = &(&c.derivative() * &a) - &(&c * &a.derivative());
+    let a = dr.try_mul(&dr)?.try_add(&di.try_mul(&di)?)?;
+    let cross = nr.try_mul(&dr)?.try_add(&ni.try_mul(&di)?)?.try_scale(2.0)?;
+    let c = nr.try_mul(&nr)?.try_add(&ni.try_mul(&ni)?)?.try_add(&cross)?;
+    let t = c
+        .derivative()
+        .try_mul(&a)?
+        .try_sub(&c.try_mul(&a.derivative())?)?;
     // d/dx ln|1 + L(jx)|² = 2·Re(j·M'/M − j·D'/D) with M = N + D.
-    let m = &f.num + &f.den;
+    let m = f.num.try_add(&f.den)?;
     let slope = |x: f64| {
         let s = Complex64::new(0.0, x);
         let (mv, md) = eval_with_derivative(&m, s);
@@ -773,7 +777,7 @@ pub fn bandwidth_db<L: super::SisoLoop + ?Sized>(g: &L, drop_db: f64) -> Result<
     let f = Frame::of(g);
     let level = 10f64.powf(drop_db / 10.0);
     let g0f = f.num.coeff(0) / f.den.coeff(0);
-    let p = &jw_abs2(&f.num.div_scalar(g0f)) - &jw_abs2(&f.den).scale(level);
+    let p = jw_abs2(&f.num.div_scalar(g0f))?.try_sub(&jw_abs2(&f.den)?.try_scale(level)?)?;
     let mut w: Vec<f64> = roots_in_square(&compress_even(&p))?
         .into_iter()
         .map(|x| f.omega(x))

@@ -70,21 +70,29 @@ fn cauchy_bound(p: &Polynomial) -> f64 {
     1.0 + c[1..].iter().map(|a| (a / c[0]).abs()).fold(0.0, f64::max)
 }
 
+/// Most evaluations of 1 + L along the Nyquist contour (the initial pieces plus adaptive
+/// bisection); beyond it [`nyquist_stability`] returns [`Error::NotConverged`] instead of
+/// refining without end.
+pub const MAX_NYQUIST_EVALUATIONS: usize = 2_000_000;
+
 struct Tracker<'a> {
     f: &'a dyn Fn(Complex64) -> Complex64,
     total: f64,
     min_abs: f64,
     scale: f64,
+    evaluations: usize,
+    /// Set when 1 + L was not finite (or its phase step undefined) on the contour.
+    non_finite: bool,
 }
 
 impl Tracker<'_> {
     /// Adds the change of arg F along path(t), t ∈ [t0, t1], starting from value f0.
     fn segment(&mut self, path: &dyn Fn(f64) -> Complex64, t0: f64, t1: f64, pieces: usize) {
         let mut prev_t = t0;
-        let mut prev_f = (self.f)(path(t0));
+        let mut prev_f = self.eval(path(t0));
         for i in 1..=pieces {
             let t = t0 + (t1 - t0) * i as f64 / pieces as f64;
-            let ft = (self.f)(path(t));
+            let ft = self.eval(path(t));
             self.refine(path, prev_t, prev_f, t, ft, 0);
             prev_t = t;
             prev_f = ft;
@@ -102,9 +110,17 @@ impl Tracker<'_> {
     ) {
         let d = (fb / fa).arg();
         let ratio = fb.norm() / fa.norm();
+        if !(d.is_finite() && ratio.is_finite()) {
+            // a NaN ratio never satisfies the acceptance test: stop instead of splitting
+            self.non_finite = true;
+            return;
+        }
+        if self.evaluations >= MAX_NYQUIST_EVALUATIONS {
+            return;
+        }
         if depth < 60 && (d.abs() > 0.3 || !(0.5..=2.0).contains(&ratio)) {
             let tm = 0.5 * (ta + tb);
-            let fm = (self.f)(path(tm));
+            let fm = self.eval(path(tm));
             self.refine(path, ta, fa, tm, fm, depth + 1);
             self.refine(path, tm, fm, tb, fb, depth + 1);
             return;
@@ -112,13 +128,21 @@ impl Tracker<'_> {
         self.min_abs = self.min_abs.min(fb.norm() / self.scale);
         self.total += d;
     }
+
+    fn eval(&mut self, s: Complex64) -> Complex64 {
+        self.evaluations += 1;
+        (self.f)(s)
+    }
 }
 
 /// The Nyquist criterion for unity negative feedback around the loop transfer function `l`.
 /// See the [module documentation](self).
 ///
 /// # Errors
-/// [`Error::Improper`] for an improper `l`; [`Error::NotConverged`] from the root finder.
+/// [`Error::Improper`] for an improper `l`; [`Error::NotConverged`] from the root finder or
+/// when the contour needs more than [`MAX_NYQUIST_EVALUATIONS`] evaluations;
+/// [`Error::Overflow`] when 1 + L is not finite on the contour (coefficients so large that
+/// L overflows on the large semicircle).
 ///
 /// # Examples
 /// ```
@@ -179,6 +203,8 @@ pub(super) fn nyquist_with_delay(
         total: 0.0,
         min_abs: f64::INFINITY,
         scale: 1.0,
+        evaluations: 0,
+        non_finite: false,
     };
     // F's typical size, so that "passes through zero" is relative.
     tracker.scale = 1.0;
@@ -219,7 +245,7 @@ pub(super) fn nyquist_with_delay(
         axis.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * a.abs().max(1.0));
         let big = 10.0
             * cauchy_bound(l.den())
-                .max(cauchy_bound(&(l.num() + l.den())))
+                .max(cauchy_bound(&l.num().try_add(l.den())?))
                 .max(axis.iter().fold(1.0, |m, w| m.max(w.abs())))
                 .max(min_radius);
         // sinh map spreads points logarithmically at large |ω|.
@@ -249,6 +275,17 @@ pub(super) fn nyquist_with_delay(
             -PI / 2.0,
             256,
         );
+    }
+    if tracker.non_finite {
+        return Err(Error::Overflow {
+            what: "1 + L(s) on the Nyquist contour",
+        });
+    }
+    if tracker.evaluations >= MAX_NYQUIST_EVALUATIONS {
+        return Err(Error::NotConverged {
+            what: "Nyquist contour refinement (evaluation budget MAX_NYQUIST_EVALUATIONS)",
+            iterations: tracker.evaluations,
+        });
     }
     let winding = tracker.total / (2.0 * PI);
     let enc = -winding.round() as i64;

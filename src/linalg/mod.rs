@@ -27,14 +27,54 @@ pub(crate) fn hessenberg_matrix_eigenvalues(m: DMatrix<f64>) -> Result<Vec<Compl
     let mut b = m;
     if let Some(index) = b.iter().position(|v| !v.is_finite()) {
         return Err(Error::NonFinite {
-            what: "matrix",
+            what: "companion matrix",
             index,
         });
     }
+    let unscale = scale_to_unit(&mut b);
     balance(&mut b);
-    match hqr::eigenvalues_of_hessenberg(b.clone()) {
-        Ok(ev) => Ok(ev),
-        Err(_) => eigenvalues(&b),
+    let ev = match hqr::eigenvalues_of_hessenberg(b.clone()) {
+        Ok(ev) => ev,
+        Err(_) => eigenvalues(&b)?,
+    };
+    scale_back(ev, unscale)
+}
+
+/// Power of two 2ᵉ, split in two factors so that e up to ±2000 neither overflows nor
+/// underflows in the intermediate (2¹⁰⁷⁴ alone is not finite).
+pub(crate) fn pow2_mul(x: f64, e: i32) -> f64 {
+    let h = e / 2;
+    x * 2f64.powi(h) * 2f64.powi(e - h)
+}
+
+/// Scales `m` by a power of two (exact) so its largest entry is near 1 when that entry is
+/// beyond 2^±400, and returns the exponent that undoes it (0 if unscaled). Eigenvalues scale
+/// with the matrix, so eigenvalues of 1e300-sized matrices are computed without overflow.
+fn scale_to_unit(m: &mut DMatrix<f64>) -> i32 {
+    let big = m.amax();
+    if !(big > 0.0 && big.is_finite()) || (2f64.powi(-400)..2f64.powi(400)).contains(&big) {
+        return 0;
+    }
+    let e = big.log2().round() as i32;
+    m.apply(|v| *v = pow2_mul(*v, -e));
+    e
+}
+
+/// Eigenvalues of a scaled matrix moved back; [`Error::Overflow`] if one exceeds f64.
+fn scale_back(ev: Vec<Complex64>, e: i32) -> Result<Vec<Complex64>> {
+    if e == 0 {
+        return Ok(ev);
+    }
+    let ev: Vec<Complex64> = ev
+        .into_iter()
+        .map(|z| Complex64::new(pow2_mul(z.re, e), pow2_mul(z.im, e)))
+        .collect();
+    if ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        Ok(ev)
+    } else {
+        Err(Error::Overflow {
+            what: "eigenvalues",
+        })
     }
 }
 
@@ -54,6 +94,10 @@ pub(crate) fn eigenvalues(m: &DMatrix<f64>) -> Result<Vec<Complex64>> {
         });
     }
     let mut b = m.clone();
+    let unscale = scale_to_unit(&mut b);
+    if unscale != 0 {
+        return scale_back(eigenvalues(&b)?, unscale);
+    }
     balance(&mut b);
     // First choice: the bounded Francis double-shift iteration with exceptional shifts
     // (eigenvalues only); nalgebra's Schur and the complex QR are fallbacks.

@@ -24,7 +24,10 @@ pub(crate) fn jw_parts(p: &Polynomial) -> (Polynomial, Polynomial) {
 }
 
 /// |P(jω)|² as a polynomial in ω.
-pub(crate) fn jw_abs2(p: &Polynomial) -> Polynomial {
+///
+/// # Errors
+/// [`crate::Error::Overflow`] when a coefficient exceeds f64.
+pub(crate) fn jw_abs2(p: &Polynomial) -> crate::Result<Polynomial> {
     let (r, i) = jw_parts(p);
-    &(&r * &r) + &(&i * &i)
+    r.try_mul(&r)?.try_add(&i.try_mul(&i)?)
 }

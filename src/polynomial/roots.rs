@@ -117,7 +117,8 @@ pub(crate) fn backward_error(p: &Polynomial, z: Complex64) -> f64 {
         return f64::INFINITY;
     }
     let (w, coeffs): (Complex64, Box<dyn Iterator<Item = &f64>>) = if r > 1.0 {
-        (z.inv(), Box::new(c.iter().rev()))
+        // 1/z as conj(z)/|z|/|z|: z.inv() forms |z|², which overflows for |z| > 1e154
+        ((z.conj() / r) / r, Box::new(c.iter().rev()))
     } else {
         (z, Box::new(c.iter()))
     };

@@ -43,7 +43,18 @@ pub fn linspace(start: f64, end: f64, n: usize) -> Result<Vec<f64>> {
         });
     }
     let step = (end - start) / (n - 1) as f64;
-    let mut t: Vec<f64> = (0..n).map(|k| start + step * k as f64).collect();
+    let mut t: Vec<f64> = if step.is_finite() {
+        (0..n).map(|k| start + step * k as f64).collect()
+    } else {
+        // end − start overflows (ends near ∓1.8e308): interpolate without the difference
+        let last = (n - 1) as f64;
+        (0..n)
+            .map(|k| {
+                let f = k as f64 / last;
+                start * (1.0 - f) + end * f
+            })
+            .collect()
+    };
     t[n - 1] = end;
     Ok(t)
 }

@@ -327,7 +327,7 @@ pub fn ultimate_gain(g: &TransferFunction) -> Result<UltimateGain> {
         if !(k.is_finite() && k > 0.0) {
             continue;
         }
-        let p = g.den() + &g.num().scale(k);
+        let p = g.den().try_add(&g.num().try_scale(k)?)?;
         if let Some(w) = crossing_frequency(&p)? {
             return Ok(UltimateGain {
                 gain: k,
@@ -449,11 +449,11 @@ impl AffinePolynomial {
         }
         let s = Polynomial::s();
         let n = plant.num();
-        let base = plant.den() * &s;
-        Self::new(
-            &base,
-            &[("Kp", &(n * &s)), ("Ki", n), ("Kd", &(&(n * &s) * &s))],
-        )
+        // multiplying by s shifts coefficients: no overflow is possible
+        let base = plant.den().try_mul(&s)?;
+        let ns = n.try_mul(&s)?;
+        let nss = ns.try_mul(&s)?;
+        Self::new(&base, &[("Kp", &ns), ("Ki", n), ("Kd", &nss)])
     }
 }
 

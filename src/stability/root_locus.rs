@@ -151,7 +151,9 @@ fn permute(p: &mut Vec<usize>, k: usize, f: &mut dyn FnMut(&[usize])) {
 ///
 /// # Errors
 /// [`Error::Improper`] for an improper G; [`Error::InvalidParameter`] for a bad option;
-/// [`Error::NotConverged`] when the step shrinks below 1e-14 of K or the point budget runs out.
+/// [`Error::NotConverged`] when the step shrinks below 1e-14 of K or the point budget
+/// (`max_points`) runs out; [`Error::Overflow`] when the automatic gain range exceeds f64
+/// (e.g. G = 1e-306/(s + 1): give `k_max`).
 ///
 /// # Examples
 /// ```
@@ -210,7 +212,13 @@ pub fn root_locus(g: &TransferFunction, options: &RootLocusOptions) -> Result<Ro
             1000.0 * k
         }
     };
-    let roots_at = |k: f64| -> Result<Vec<Complex64>> { robust_roots(&(d + &n.scale(k))) };
+    if !(k_max.is_finite() && k_max > 0.0) {
+        return Err(Error::Overflow {
+            what: "automatic root-locus gain range (1000·|D/N| at the locus scale; pass RootLocusOptions::k_max)",
+        });
+    }
+    let roots_at =
+        |k: f64| -> Result<Vec<Complex64>> { robust_roots(&d.try_add(&n.try_scale(k)?)?) };
     let mut gains = vec![0.0];
     let mut current = poles.clone();
     let mut branches: Vec<Vec<Complex64>> = current.iter().map(|&p| vec![p]).collect();
@@ -220,7 +228,7 @@ pub fn root_locus(g: &TransferFunction, options: &RootLocusOptions) -> Result<Ro
     while k < k_max {
         if gains.len() >= options.max_points {
             return Err(Error::NotConverged {
-                what: "root locus (point budget)",
+                what: "root locus (the point budget RootLocusOptions::max_points ran out: raise it or max_move, or lower k_max)",
                 iterations: gains.len(),
             });
         }
@@ -251,7 +259,7 @@ pub fn root_locus(g: &TransferFunction, options: &RootLocusOptions) -> Result<Ro
             h *= 0.5;
             if h < 1e-15 * k.max(1.0) {
                 return Err(Error::NotConverged {
-                    what: "root locus (step underflow)",
+                    what: "root locus (the gain step fell below 1e-15 of K: branches collide; raise max_move or lower k_max)",
                     iterations: gains.len(),
                 });
             }
@@ -345,7 +353,9 @@ pub struct BreakPoint {
 pub fn breakaway_points(g: &TransferFunction) -> Result<Vec<BreakPoint>> {
     check_proper(g, "breakaway_points")?;
     let (n, d) = (g.num(), g.den());
-    let p = &(n * &d.derivative()) - &(&n.derivative() * d);
+    let p = n
+        .try_mul(&d.derivative())?
+        .try_sub(&n.derivative().try_mul(d)?)?;
     if p.is_zero() {
         return Ok(Vec::new());
     }
@@ -404,7 +414,7 @@ pub fn imaginary_axis_crossings(g: &TransferFunction) -> Result<Vec<AxisCrossing
     let (nr, ni) = jw_parts(g.num());
     let (dr, di) = jw_parts(g.den());
     // Im(D · conj N) = Di·Nr − Dr·Ni
-    let h = &(&di * &nr) - &(&dr * &ni);
+    let h = di.try_mul(&nr)?.try_sub(&dr.try_mul(&ni)?)?;
     let mut w: Vec<f64> = if h.is_zero() {
         Vec::new()
     } else {
@@ -474,9 +484,9 @@ pub fn unit_circle_crossings(g: &TransferFunction) -> Result<Vec<AxisCrossing>> 
         Polynomial::new(&c)
     };
     // zⁿ·[D(z)N(1/z) − D(1/z)N(z)] = z^(n−m)·D(z)·Ñ(z) − N(z)·D̃(z), n ≥ m (proper).
-    let mut shifted = (den * &reversed(num)?).coeffs().to_vec();
+    let mut shifted = den.try_mul(&reversed(num)?)?.coeffs().to_vec();
     shifted.extend(core::iter::repeat_n(0.0, n - m));
-    let q = &Polynomial::new(&shifted)? - &(num * &reversed(den)?);
+    let q = Polynomial::new(&shifted)?.try_sub(&num.try_mul(&reversed(den)?)?)?;
     let candidates: Vec<Complex64> = if q.is_zero() {
         Vec::new()
     } else {

@@ -311,20 +311,24 @@ impl RouthTable {
         } else {
             0
         };
-        let up = 2f64.powi(e);
-        let scaled: Vec<f64> = coeffs.iter().map(|c| c * up).collect();
+        let scaled: Vec<f64> = coeffs
+            .iter()
+            .map(|&c| crate::linalg::pow2_mul(c, e))
+            .collect();
         let mut t = Self::build_unit(&scaled);
         if e != 0 {
-            let down = 2f64.powi(-e);
+            let down = |x: f64| crate::linalg::pow2_mul(x, -e);
             for row in &mut t.rows {
                 for entry in row.iter_mut() {
                     // the ε placeholders (order > 0) are scale-free markers
                     if entry.order == 0 {
-                        *entry = entry.scale(down);
+                        entry.c.iter_mut().for_each(|x| *x = down(*x));
                     }
                 }
             }
-            t.auxiliary = t.auxiliary.map(|a| a.scale(down));
+            t.auxiliary = t
+                .auxiliary
+                .map(|a| Polynomial::from_vec_unchecked(a.coeffs().iter().map(|&x| down(x)).collect()));
         }
         t
     }

@@ -529,7 +529,7 @@ fn matched(g: &TransferFunction, ts: f64) -> Result<TransferFunction> {
         .copied()
         .chain(core::iter::repeat_n(one, den_zero))
         .collect();
-    let num = Polynomial::from_roots(&all_zeros)?.scale(k);
+    let num = Polynomial::from_roots(&all_zeros)?.try_scale(k)?;
     let den = Polynomial::from_roots(&all_poles)?;
     TransferFunction::from_polynomials(num, den, Some(ts))
 }

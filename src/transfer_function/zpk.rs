@@ -86,7 +86,7 @@ impl Zpk {
     /// # Errors
     /// None in practice (the data were validated on construction).
     pub fn to_transfer_function(&self) -> Result<TransferFunction> {
-        let num = Polynomial::from_roots(&self.zeros)?.scale(self.gain);
+        let num = Polynomial::from_roots(&self.zeros)?.try_scale(self.gain)?;
         let den = Polynomial::from_roots(&self.poles)?;
         TransferFunction::from_polynomials(num, den, self.ts)
     }
