@@ -272,6 +272,19 @@ fn cases() -> Vec<Case> {
         Ok(vec![if r.is_err() { 0.0 } else { f64::NAN }])
     });
 
+    // ---- plot (feature "plot") ----
+    #[cfg(feature = "plot")]
+    {
+        use kendali::plot::{nyquist_svg, pole_zero_svg, pole_zero_svg_with, bode_svg, PlotOptions};
+        case!("plot nyquist 1e300/(s+1)", Safe, || nyquist_svg(&tf(&[1e300], &[1.0, 1.0])?, &[0.1, 1.0, 10.0]).map(|s| vec![s.len() as f64]));
+        case!("plot nyquist 1.7e308 gain", Safe, || nyquist_svg(&tf(&[1.7e308], &[1.0, 1.0])?, &[0.0, 1e-3, 1.0]).map(|s| vec![s.len() as f64]));
+        case!("plot pole_zero poles ±1e300", Safe, || pole_zero_svg(&tf(&[1.0], &[1.0, 0.0, -1e300])?).map(|s| vec![s.len() as f64]));
+        case!("plot pole_zero poles 1.3e154", Safe, || pole_zero_svg(&tf(&[1.0], &[1.0, 0.0, -1.7e308])?).map(|s| vec![s.len() as f64]));
+        case!("plot x_range spanning ±1.7e308", Err("InvalidParameter"), || pole_zero_svg_with(&tf(&[1.0], &[1.0, 1.0])?, &PlotOptions::new().x_range(-1.7e308, 1.7e308)).map(|s| vec![s.len() as f64]));
+        case!("plot bode 1e300 gain", Safe, || bode_svg(&tf(&[1e300], &[1.0, 1.0])?, &[0.1, 1.0]).map(|s| vec![s.len() as f64]));
+        case!("plot bode empty grid", Safe, || bode_svg(&tf(&[1.0], &[1.0, 1.0])?, &[]).map(|s| vec![s.len() as f64]));
+    }
+
     // ---- grid ----
     case!("linspace usize::MAX", Err("TooLarge"), || kendali::response::linspace(0.0, 1.0, usize::MAX));
     case!("linspace nan", Safe, || kendali::response::linspace(0.0, f64::NAN, 3));

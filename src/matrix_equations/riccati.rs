@@ -691,9 +691,12 @@ fn subspace_solution(
     let u2 = qz.z.view((n, 0), (n, n)).into_owned();
     // U₁ must be well conditioned: its smallest singular value measures how far (A, B) is from
     // losing stabilisability.
+    // nalgebra's SVD panics or loops on non-finite input: check first
     let sv = u1
-        .clone()
-        .try_svd(false, false, f64::EPSILON, 1000)
+        .iter()
+        .all(|v| v.is_finite())
+        .then(|| u1.clone().try_svd(false, false, f64::EPSILON, 1000))
+        .flatten()
         .map(|s| s.singular_values);
     let smin = sv.as_ref().map(|s| s.min()).unwrap_or(0.0);
     if smin.is_nan() || smin <= (n as f64) * f64::EPSILON {

@@ -176,18 +176,30 @@ pub(super) fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
         return (-1.0, 1.0);
     }
     let span = hi - lo;
-    if span > 1e-12 * lo.abs().max(hi.abs()) && span.is_finite() {
+    let (a, b) = if span > 1e-12 * lo.abs().max(hi.abs()) && span.is_finite() {
         (lo - pad * span, hi + pad * span)
     } else {
         let d = 0.5 * lo.abs().max(1.0);
         (lo - d, hi + d)
-    }
+    };
+    // the padding must not carry a range of huge data beyond what plotters can subdivide
+    // (data beyond the limit leave the range invalid, and rendering refuses it)
+    let m = super::MAX_AXIS_MAGNITUDE;
+    (
+        if lo >= -m { a.max(-m) } else { a },
+        if hi <= m { b.min(m) } else { b },
+    )
 }
 
-/// A usable axis range: finite, ordered and not degenerate.
+/// A usable axis range: finite ends within ±[`MAX_AXIS_MAGNITUDE`](super::MAX_AXIS_MAGNITUDE),
+/// ordered and not degenerate (plotters loops without end on a range whose span is not
+/// finite).
 pub(super) fn valid_range(r: (f64, f64)) -> bool {
+    let m = super::MAX_AXIS_MAGNITUDE;
     r.0.is_finite()
         && r.1.is_finite()
+        && r.0 >= -m
+        && r.1 <= m
         && r.1 > r.0
         && (r.1 - r.0) > 1e-12 * r.0.abs().max(r.1.abs())
 }
@@ -331,7 +343,7 @@ pub(super) fn render(fig: &Figure, opts: &PlotOptions) -> Result<String> {
             return Err(Error::InvalidParameter {
                 name: "axis range",
                 value: p.x.0,
-                reason: "an axis range must be finite with max > min",
+                reason: "an axis range must be finite within ±1e300 with max > min: the data are too large (or too flat) to plot; rescale them or give x_range/y_range",
             });
         }
     }
@@ -658,6 +670,14 @@ fn draw_panel(
             let c = 0.5 * (x.0 + x.1);
             x = (c - 0.5 * sy * pw, c + 0.5 * sy * pw);
         }
+        // the equal-aspect widening can carry a huge range beyond what plotters subdivides
+        if !(valid_range(x) && valid_range(y)) {
+            return Err(Error::InvalidParameter {
+                name: "axis range",
+                value: x.0.min(y.0),
+                reason: "an equal-aspect axis range must be finite within ±1e300: the data are too large to plot; rescale them or give x_range/y_range",
+            });
+        }
     }
     let mut chart: Chart = ChartBuilder::on(area)
         .margin_top(mt)
@@ -668,7 +688,8 @@ fn draw_panel(
         .y_label_area_size(y_area)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)
         .map_err(fail)?;
-    let decades = (x.1.floor() - x.0.ceil()) as usize + 1;
+    // (saturating: a float-to-usize cast saturates, and + 1 must not overflow)
+    let decades = ((x.1.floor() - x.0.ceil()).max(0.0) as usize).saturating_add(1);
     let x_labels = if p.x_log && decades >= 2 {
         decades.min(12)
     } else {
@@ -928,5 +949,9 @@ mod tests {
         assert_eq!(range([2.0, 2.0].into_iter(), 0.05), (1.0, 3.0));
         assert_eq!(range([f64::NAN].into_iter(), 0.05), (-1.0, 1.0));
         assert!(!valid_range((1.0, 1.0)) && !valid_range((0.0, f64::INFINITY)));
+        // a finite range whose span overflows, or ends beyond 1e300, would make plotters loop
+        assert!(!valid_range((-1.7e308, 1.7e308)) && !valid_range((0.0, 1e301)));
+        assert!(valid_range(range([0.0, 1e300].into_iter(), 0.06)));
+        assert!(!valid_range(range([-1.7e308, 1.7e308].into_iter(), 0.06)));
     }
 }

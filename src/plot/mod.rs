@@ -40,6 +40,10 @@ use crate::stability::root_locus::{breakaway_points, imaginary_axis_crossings};
 use crate::stability::RootLocus;
 use crate::{Error, Result, StateSpace, StepInfo, StepInfoOptions, TransferFunction};
 
+/// Largest magnitude of an axis end (1e300): ranges beyond it, or whose span overflows f64,
+/// are refused before plotting (plotters would loop subdividing them).
+pub const MAX_AXIS_MAGNITUDE: f64 = 1e300;
+
 /// Where a chart's legend goes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LegendPosition {
@@ -203,7 +207,7 @@ impl PlotOptions {
                     return Err(Error::InvalidParameter {
                         name,
                         value: r.0,
-                        reason: "an axis range must be finite with max > min",
+                        reason: "an axis range must be finite within ±1e300 with max > min",
                     });
                 }
             }

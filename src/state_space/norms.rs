@@ -257,6 +257,11 @@ fn singular_values(g: &DMatrix<Complex64>) -> Vec<f64> {
     if g.is_empty() {
         return Vec::new();
     }
+    if g.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        // nalgebra's SVD panics or loops on non-finite input; an overflowing response is
+        // an unbounded gain
+        return vec![f64::INFINITY];
+    }
     let mut sv: Vec<f64> = g.clone().singular_values().iter().copied().collect();
     sv.sort_by(|a, b| b.total_cmp(a));
     sv
