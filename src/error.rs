@@ -134,7 +134,7 @@ pub enum Error {
 
     /// An iterative algorithm stopped before meeting its tolerance.
     #[error(
-        "{what} did not converge in {iterations} iterations: loosen the tolerance or start closer"
+        "{what} did not converge in {iterations} iterations: raise the function's documented budget, loosen its tolerance, or start closer, where it has those options"
     )]
     NotConverged {
         /// Which algorithm.

@@ -373,6 +373,13 @@ pub(super) fn gain_crossings(f: &Frame) -> Result<Vec<f64>> {
     let mut w: Vec<f64> = roots_in_square(&compress_even(&p))?
         .into_iter()
         .map(|x| refine(&g, x))
+        // a root of |N|² − |D|² where D vanishes too (a jω pole cancelled by N, or N ≡ 0)
+        // is not a crossover: |L| is 0/0 there
+        .filter(|&x| {
+            let s = Complex64::new(0.0, x);
+            let size: f64 = f.den.coeffs().iter().fold(0.0, |acc, c| acc * x.abs() + c.abs());
+            f.den.eval_complex(s).norm() > 1e-12 * size
+        })
         .collect();
     dedup(&mut w);
     Ok(w)

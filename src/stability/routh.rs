@@ -255,7 +255,9 @@ impl RouthTable {
     ///
     /// # Errors
     /// [`Error::ZeroPolynomial`] for the zero polynomial; [`Error::LostAccuracy`] when the
-    /// sign of a first-column entry is within its rounding error (see *Accuracy*). The work
+    /// sign of a first-column entry is within its rounding error (see *Accuracy*);
+    /// [`Error::Overflow`] when the coefficients span more than the range of f64 (one
+    /// underflows to 0 once the largest is scaled to 1) or an entry overflows. The work
     /// and memory are O(n²) in the degree n (the size of the input).
     ///
     /// # Examples
@@ -273,7 +275,27 @@ impl RouthTable {
                 what: "polynomial of the Routh table",
             });
         }
-        let t = Self::build(p.coeffs());
+        let c = p.coeffs();
+        let big = c.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let e = -big.log2().round() as i32;
+        if c.iter()
+            .any(|&v| v != 0.0 && crate::linalg::pow2_mul(v, e) == 0.0)
+        {
+            return Err(Error::Overflow {
+                what: "Routh table (the coefficients span more than the range of f64)",
+            });
+        }
+        let t = Self::build(c);
+        if t
+            .rows
+            .iter()
+            .flatten()
+            .any(|s| s.c.iter().any(|v| !v.is_finite()))
+        {
+            return Err(Error::Overflow {
+                what: "Routh table entries",
+            });
+        }
         match t.lost_accuracy {
             Some(estimate) => Err(Error::LostAccuracy {
                 what: "Routh table (the sign of a first-column entry is within its rounding error)",
@@ -572,13 +594,13 @@ impl RouthTable {
         let imaginary_axis = match self.aux_row {
             Some(r) => {
                 let k = self.degree - r;
-                k - 2 * changes(&signs[r..])
+                k.saturating_sub(2 * changes(&signs[r..]))
             }
             None => 0,
         };
         RootDistribution {
             rhp,
-            lhp: self.degree - rhp - imaginary_axis,
+            lhp: self.degree.saturating_sub(rhp + imaginary_axis),
             imaginary_axis,
         }
     }

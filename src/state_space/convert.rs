@@ -13,7 +13,9 @@ impl StateSpace {
     /// C = [b₁ − a₁b₀, …, bₙ − aₙb₀], D = b₀.
     ///
     /// # Errors
-    /// [`Error::Improper`](crate::Error::Improper) for an improper transfer function.
+    /// [`Error::Improper`](crate::Error::Improper) for an improper transfer function;
+    /// [`Error::Overflow`](crate::Error::Overflow) when an entry of C = bₖ − aₖ·b₀ exceeds
+    /// f64.
     pub fn from_transfer_function(tf: &TransferFunction) -> Result<Self> {
         tf.require_proper("conversion to state space")?;
         let den = tf.den().coeffs();
@@ -34,6 +36,11 @@ impl StateSpace {
             bm[(0, 0)] = 1.0;
         }
         let c = DMatrix::from_fn(1, n, |_, j| b[j + 1] - den[j + 1] * d0);
+        if c.iter().any(|v| !v.is_finite()) {
+            return Err(crate::Error::Overflow {
+                what: "output matrix C of the state-space realisation",
+            });
+        }
         let d = DMatrix::from_element(1, 1, d0);
         Ok(Self::from_parts(a, bm, c, d, tf.sample_time()))
     }
@@ -91,6 +98,11 @@ impl StateSpace {
         let c = self.c.row(output).into_owned();
         let den = char_poly(&self.a)?;
         let abc = &self.a - &b * &c;
+        if abc.iter().any(|v| !v.is_finite()) {
+            return Err(crate::Error::Overflow {
+                what: "A − b·c in the state-space to transfer-function conversion",
+            });
+        }
         let p2 = char_poly(&abc)?;
         let mut num: Vec<f64> = p2
             .coeffs()
@@ -119,6 +131,11 @@ impl StateSpace {
             num[k] = d * dc[k];
             ak_b = &self.a * ak_b;
             bound_v = &abs_a * bound_v;
+        }
+        if num.iter().any(|v| !v.is_finite()) {
+            return Err(crate::Error::Overflow {
+                what: "numerator of the transfer function from state space",
+            });
         }
         TransferFunction::from_polynomials(Polynomial::from_vec_unchecked(num), den, ts)
     }
