@@ -398,7 +398,9 @@ mod tests {
             value: -1e-300,
         };
         assert!(e.to_string().contains("t[1] = -1.000e-300 "), "{e}");
-        assert!(Error::NonFiniteState { t: 0.5 }.to_string().contains("t = 0.5:"));
+        assert!(Error::NonFiniteState { t: 0.5 }
+            .to_string()
+            .contains("t = 0.5:"));
         let e = Error::SampleTimeMismatch {
             left: None,
             right: Some(1e-12),

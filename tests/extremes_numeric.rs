@@ -65,10 +65,8 @@ proptest! {
     #[test]
     fn polynomial_arithmetic(a in prop::collection::vec(finite_extreme(), 1..6), b in prop::collection::vec(finite_extreme(), 1..6), k in extreme(), n in 0u32..40) {
         let (p, q) = (Polynomial::new(&a).unwrap(), Polynomial::new(&b).unwrap());
-        for r in [p.try_add(&q), p.try_sub(&q), p.try_mul(&q), p.try_pow(n), p.try_scale(k), p.try_scale_variable(k), p.monic()] {
-            if let Ok(r) = r {
-                prop_assert!(all_finite(r.coeffs()));
-            }
+        for r in [p.try_add(&q), p.try_sub(&q), p.try_mul(&q), p.try_pow(n), p.try_scale(k), p.try_scale_variable(k), p.monic()].into_iter().flatten() {
+            prop_assert!(all_finite(r.coeffs()));
         }
         if let Ok((qq, rr)) = p.div_rem(&q) {
             prop_assert!(all_finite(qq.coeffs()) && all_finite(rr.coeffs()));
@@ -90,10 +88,8 @@ proptest! {
         let g = TransferFunction::new(&n, &d);
         if let Ok(g) = &g {
             prop_assert!(tf_finite(g));
-            for h in [g.try_add(g), g.try_mul(g), g.try_div(g), g.feedback_unity(), g.minreal(1e-8)] {
-                if let Ok(h) = h {
-                    prop_assert!(tf_finite(&h));
-                }
+            for h in [g.try_add(g), g.try_mul(g), g.try_div(g), g.feedback_unity(), g.minreal(1e-8)].into_iter().flatten() {
+                prop_assert!(tf_finite(&h));
             }
             if let Ok(p) = g.poles() { prop_assert!(c_finite(&p)); }
             if let Ok(z) = g.zeros() { prop_assert!(c_finite(&z)); }

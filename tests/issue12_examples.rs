@@ -293,7 +293,10 @@ mod i12num {
     fn logspace_bounds_are_checked_before_allocating() {
         let r = std::panic::catch_unwind(|| kendali::frequency::logspace(0.0, 1.0, usize::MAX));
         let msg = r.unwrap_err();
-        assert!(msg.downcast_ref::<String>().unwrap().contains("MAX_GRID_POINTS"));
+        assert!(msg
+            .downcast_ref::<String>()
+            .unwrap()
+            .contains("MAX_GRID_POINTS"));
         assert!(std::panic::catch_unwind(|| kendali::frequency::logspace(0.0, 400.0, 3)).is_err());
     }
 

@@ -15,7 +15,11 @@ pub fn f64s(bytes: &[u8], max: usize) -> Vec<f64> {
 pub fn split(bytes: &[u8], max: usize) -> (Vec<f64>, Vec<f64>) {
     let (&head, rest) = bytes.split_first().unwrap_or((&0, &[]));
     let v = f64s(rest, max);
-    let k = if v.is_empty() { 0 } else { usize::from(head) % (v.len() + 1) };
+    let k = if v.is_empty() {
+        0
+    } else {
+        usize::from(head) % (v.len() + 1)
+    };
     let (a, b) = v.split_at(k);
     (a.to_vec(), b.to_vec())
 }
@@ -23,6 +27,9 @@ pub fn split(bytes: &[u8], max: usize) -> (Vec<f64>, Vec<f64>) {
 /// Panics (a fuzz finding) if a promised-finite value is not finite.
 pub fn assert_finite(what: &str, v: impl IntoIterator<Item = f64>) {
     for x in v {
-        assert!(x.is_finite(), "{what}: non-finite value {x} in an Ok result");
+        assert!(
+            x.is_finite(),
+            "{what}: non-finite value {x} in an Ok result"
+        );
     }
 }

@@ -377,7 +377,11 @@ pub(super) fn gain_crossings(f: &Frame) -> Result<Vec<f64>> {
         // is not a crossover: |L| is 0/0 there
         .filter(|&x| {
             let s = Complex64::new(0.0, x);
-            let size: f64 = f.den.coeffs().iter().fold(0.0, |acc, c| acc * x.abs() + c.abs());
+            let size: f64 = f
+                .den
+                .coeffs()
+                .iter()
+                .fold(0.0, |acc, c| acc * x.abs() + c.abs());
             f.den.eval_complex(s).norm() > 1e-12 * size
         })
         .collect();
@@ -394,8 +398,14 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
     let (nr, ni) = jw_parts(&f.num);
     let (dr, di) = jw_parts(&f.den);
     let a = dr.try_mul(&dr)?.try_add(&di.try_mul(&di)?)?;
-    let cross = nr.try_mul(&dr)?.try_add(&ni.try_mul(&di)?)?.try_scale(2.0)?;
-    let c = nr.try_mul(&nr)?.try_add(&ni.try_mul(&ni)?)?.try_add(&cross)?;
+    let cross = nr
+        .try_mul(&dr)?
+        .try_add(&ni.try_mul(&di)?)?
+        .try_scale(2.0)?;
+    let c = nr
+        .try_mul(&nr)?
+        .try_add(&ni.try_mul(&ni)?)?
+        .try_add(&cross)?;
     let t = c
         .derivative()
         .try_mul(&a)?

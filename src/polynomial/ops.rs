@@ -138,7 +138,10 @@ impl Polynomial {
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn try_add(&self, other: &Polynomial) -> Result<Polynomial> {
-        checked("polynomial sum", add_coeffs(&self.coeffs, &other.coeffs, 1.0))
+        checked(
+            "polynomial sum",
+            add_coeffs(&self.coeffs, &other.coeffs, 1.0),
+        )
     }
 
     /// `self − other`.
@@ -174,7 +177,10 @@ impl Polynomial {
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn try_mul(&self, other: &Polynomial) -> Result<Polynomial> {
-        checked("polynomial product", mul_coeffs(&self.coeffs, &other.coeffs))
+        checked(
+            "polynomial product",
+            mul_coeffs(&self.coeffs, &other.coeffs),
+        )
     }
 
     /// pⁿ by repeated multiplication (p⁰ = 1).
@@ -260,7 +266,10 @@ mod tests {
         let huge = Polynomial::new(&[1.7e308]).unwrap();
         assert!(huge.try_add(&huge).is_err());
         assert!(huge.try_sub(&-&huge).is_err());
-        assert_eq!(Polynomial::constant(2.0).try_pow(3).unwrap().coeffs(), &[8.0]);
+        assert_eq!(
+            Polynomial::constant(2.0).try_pow(3).unwrap().coeffs(),
+            &[8.0]
+        );
         assert_eq!(Polynomial::s().try_pow(0).unwrap().coeffs(), &[1.0]);
         assert!(matches!(
             Polynomial::s().try_pow(u32::MAX),

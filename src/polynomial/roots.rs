@@ -131,7 +131,11 @@ pub(crate) fn backward_error(p: &Polynomial, z: Complex64) -> f64 {
         size = size * wr + a.abs();
     }
     if size == 0.0 {
-        return if value.norm() == 0.0 { 0.0 } else { f64::INFINITY };
+        return if value.norm() == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        };
     }
     let eta = value.norm() / size;
     if eta.is_nan() {

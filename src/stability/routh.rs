@@ -286,8 +286,7 @@ impl RouthTable {
             });
         }
         let t = Self::build(c);
-        if t
-            .rows
+        if t.rows
             .iter()
             .flatten()
             .any(|s| s.c.iter().any(|v| !v.is_finite()))
@@ -348,9 +347,9 @@ impl RouthTable {
                     }
                 }
             }
-            t.auxiliary = t
-                .auxiliary
-                .map(|a| Polynomial::from_vec_unchecked(a.coeffs().iter().map(|&x| down(x)).collect()));
+            t.auxiliary = t.auxiliary.map(|a| {
+                Polynomial::from_vec_unchecked(a.coeffs().iter().map(|&x| down(x)).collect())
+            });
         }
         t
     }
@@ -401,7 +400,8 @@ impl RouthTable {
                     // bound of each numerator relative to its two products: above
                     // ROUTH_ZERO_TOL, the cancellation-to-zero test cannot be trusted
                     let mut noisy_zero = vec![false; row_len];
-                    let big_of = |r: &[Series]| r.iter().map(|e| e.limit().abs()).fold(0.0, f64::max);
+                    let big_of =
+                        |r: &[Series]| r.iter().map(|e| e.limit().abs()).fold(0.0, f64::max);
                     let row_scale = b0.abs() * big_of(a) + a0.abs() * big_of(b);
                     let row_bounds: Vec<f64> = (0..row_len)
                         .map(|j| {
@@ -413,7 +413,8 @@ impl RouthTable {
                                 + b1.abs() * da[0]
                                 + a0.abs() * dev(db, j + 1)
                                 + 2.0 * u * (p1 + p2);
-                            noisy_zero[j] = !(num <= ROUTH_ZERO_TOL * (p1 + p2).max(row_scale));
+                            let limit = ROUTH_ZERO_TOL * (p1 + p2).max(row_scale);
+                            noisy_zero[j] = num > limit || num.is_nan();
                             num / b0.abs() + c.abs() * (db[0] / b0.abs() + u)
                         })
                         .collect();
@@ -463,7 +464,7 @@ impl RouthTable {
                 } else if row[0].is_zero() {
                     noisy_zero[0]
                 } else {
-                    !(rel < ROUTH_MAX_RELATIVE_ERROR)
+                    rel.partial_cmp(&ROUTH_MAX_RELATIVE_ERROR) != Some(core::cmp::Ordering::Less)
                 };
                 if lost {
                     worst = worst.max(if rel.is_nan() { f64::INFINITY } else { rel });
@@ -876,12 +877,18 @@ mod tests {
 
     #[test]
     fn noise_coefficients_are_dropped_scale_invariantly() {
-        assert_eq!(clean_coefficients(&[1.0, 1e-17, 2.0]).0, vec![1.0, 0.0, 2.0]);
+        assert_eq!(
+            clean_coefficients(&[1.0, 1e-17, 2.0]).0,
+            vec![1.0, 0.0, 2.0]
+        );
         // (s + 1e-16)(s + 1): small but genuine.
         let c = [1.0, 1.0 + 1e-16, 1e-16];
         assert_eq!(clean_coefficients(&c).0, c.to_vec());
         // Frequency scaling does not change the verdict: p(1000 s).
-        assert_eq!(clean_coefficients(&[1e6, 1e-14, 2.0]).0, vec![1e6, 0.0, 2.0]);
+        assert_eq!(
+            clean_coefficients(&[1e6, 1e-14, 2.0]).0,
+            vec![1e6, 0.0, 2.0]
+        );
     }
 
     #[test]

@@ -142,7 +142,12 @@ impl TransferFunction {
         let k = self.num.leading() / self.den.leading();
         let num = Polynomial::from_roots(&pair_up(zeros))?.try_scale(k)?;
         let den = Polynomial::from_roots(&pair_up(kept_poles))?;
-        Self::from_parts_checked("minimal realisation of a transfer function", num, den, self.ts)
+        Self::from_parts_checked(
+            "minimal realisation of a transfer function",
+            num,
+            den,
+            self.ts,
+        )
     }
 }
 

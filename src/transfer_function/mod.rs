@@ -148,7 +148,13 @@ impl TransferFunction {
         ts: Option<f64>,
     ) -> Result<Self> {
         let tf = Self::from_parts(num, den, ts);
-        if tf.num.coeffs().iter().chain(tf.den.coeffs()).all(|c| c.is_finite()) {
+        if tf
+            .num
+            .coeffs()
+            .iter()
+            .chain(tf.den.coeffs())
+            .all(|c| c.is_finite())
+        {
             Ok(tf)
         } else {
             Err(Error::Overflow { what })
