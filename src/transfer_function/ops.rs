@@ -225,8 +225,10 @@ mod tests {
     fn overflow_is_an_error() {
         let g = TransferFunction::new(&[1e200], &[1.0, 1.0]).unwrap();
         assert!(matches!(g.try_mul(&g), Err(Error::Overflow { .. })));
-        let h = TransferFunction::new(&[1e300], &[1.0, 2.0]).unwrap();
-        assert!(matches!(h.try_add(&g), Err(Error::Overflow { .. })));
+        let h = TransferFunction::new(&[1.5e308], &[1.0, 2.0]).unwrap();
+        let k = TransferFunction::new(&[1.5e308], &[1.0, 1.0]).unwrap();
+        assert!(matches!(h.try_add(&k), Err(Error::Overflow { .. })));
+        assert!(matches!(g.try_div(&g.try_mul(&k.try_div(&k).unwrap()).unwrap_or(g.clone())), Ok(_)));
     }
 
     #[test]
