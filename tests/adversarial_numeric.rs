@@ -770,9 +770,17 @@ fn cases() -> Vec<Case> {
         &[1.0, 0.0, 1.0]
     )?)
     .map(|n| vec![n.closed_loop_unstable_poles as f64]));
-    case!("logspace usize::MAX panics documented", Safe, || {
-        let r = catch_unwind(|| kendali::frequency::logspace(0.0, 1.0, usize::MAX));
-        Ok(vec![if r.is_err() { 0.0 } else { f64::NAN }])
+    case!("logspace usize::MAX", Err("TooLarge"), || {
+        kendali::frequency::logspace(0.0, 1.0, usize::MAX)
+    });
+    case!("logspace 10^400 overflows", Err("Overflow"), || {
+        kendali::frequency::logspace(0.0, 400.0, 3)
+    });
+    case!("logspace 10^-400 underflows", Err("Overflow"), || {
+        kendali::frequency::logspace(-400.0, 0.0, 3)
+    });
+    case!("logspace nan", Err("NonFinite"), || {
+        kendali::frequency::logspace(f64::NAN, 0.0, 3)
     });
 
     // ---- plot (feature "plot") ----

@@ -25,37 +25,34 @@ use num_complex::Complex64;
 use crate::polynomial::robust_roots;
 use crate::{Error, Result, TransferFunction};
 
-/// `n` points from 10^`start` to 10^`stop`, equally spaced in log₁₀ (numpy's `logspace`).
+/// `n` points from 10^`start` to 10^`stop`, equally spaced in log₁₀ (numpy's `logspace`);
+/// the frequency counterpart of [`response::linspace`](crate::response::linspace), with the
+/// same checks.
 ///
-/// # Panics
-/// If `n < 2`, if `n` exceeds [`MAX_GRID_POINTS`](crate::response::MAX_GRID_POINTS)
-/// (checked before allocating, so an absurd count is a message, not an abort), or if `start`
-/// or `stop` is not finite or 10^start, 10^stop is not a finite positive number (|exponent|
-/// above about 307).
+/// # Errors
+/// [`Error::NonFinite`] for non-finite exponents, [`Error::InvalidParameter`] for `n < 2` or
+/// `stop ≤ start`, [`Error::TooLarge`] for `n` above
+/// [`MAX_GRID_POINTS`](crate::response::MAX_GRID_POINTS) (checked before allocating),
+/// [`Error::Overflow`] when 10^`start` or 10^`stop` is not a finite positive f64 (an
+/// exponent beyond about ±308).
 ///
 /// ```
-/// let w = kendali::frequency::logspace(-1.0, 1.0, 3);
+/// let w = kendali::frequency::logspace(-1.0, 1.0, 3)?;
 /// assert!((w[0] - 0.1).abs() < 1e-15 && (w[1] - 1.0).abs() < 1e-15 && (w[2] - 10.0).abs() < 1e-13);
+/// assert!(kendali::frequency::logspace(0.0, 1.0, 1).is_err());
+/// # Ok::<(), kendali::Error>(())
 /// ```
-#[must_use]
-#[track_caller]
-pub fn logspace(start: f64, stop: f64, n: usize) -> Vec<f64> {
-    assert!(n >= 2, "logspace needs at least two points");
-    let limit = crate::response::MAX_GRID_POINTS;
-    assert!(
-        n <= limit,
-        "logspace: {n} points exceeds the limit {limit} (response::MAX_GRID_POINTS)"
-    );
-    for (name, e) in [("start", start), ("stop", stop)] {
-        let v = 10f64.powf(e);
-        assert!(
-            e.is_finite() && v.is_finite() && v > 0.0,
-            "logspace: 10^{name} must be a finite positive frequency, got 10^{e:e}"
-        );
+pub fn logspace(start: f64, stop: f64, n: usize) -> Result<Vec<f64>> {
+    let exponents = crate::response::linspace(start, stop, n)?;
+    for e in [start, stop] {
+        let w = 10f64.powf(e);
+        if !(w.is_finite() && w > 0.0) {
+            return Err(Error::Overflow {
+                what: "logspace frequency 10^exponent (beyond the range of f64)",
+            });
+        }
     }
-    (0..n)
-        .map(|i| 10f64.powf(start + (stop - start) * i as f64 / (n - 1) as f64))
-        .collect()
+    Ok(exponents.into_iter().map(|e| 10f64.powf(e)).collect())
 }
 
 /// G(jω) (or G(e^{jωTs})) at each frequency — the Nyquist plot's points.
@@ -102,7 +99,7 @@ pub struct Bode {
 /// use kendali::{TransferFunction, frequency::{bode, logspace}};
 /// // 1/(s (s + 1)²): phase from −90° down to −270°, never wrapped to +90°.
 /// let g = TransferFunction::new(&[1.0], &[1.0, 2.0, 1.0, 0.0])?;
-/// let b = bode(&g, &logspace(-3.0, 3.0, 200))?;
+/// let b = bode(&g, &logspace(-3.0, 3.0, 200)?)?;
 /// assert!((b.phase_deg[0] + 90.0).abs() < 0.2);
 /// assert!((b.phase_deg[199] + 270.0).abs() < 0.2);
 /// assert!(b.phase_deg.windows(2).all(|w| (w[1] - w[0]).abs() < 10.0));
@@ -149,21 +146,70 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     let zf = Factors::new(&zeros);
     let pf = Factors::new(&poles);
     let exact_reference = zeros.len() + poles.len() > 10_000;
-    for &w in omega {
-        let x = match ts {
-            None => Complex64::new(0.0, w),
-            Some(ts) => Complex64::from_polar(1.0, w * ts),
-        };
-        let reference = if exact_reference {
+    let reference = |w: f64, x: Complex64| {
+        if exact_reference {
             let contribution =
                 |roots: &[Complex64]| roots.iter().map(|r| factor_arg(w, ts, *r)).sum::<f64>();
             gain_arg + contribution(&zeros) - contribution(&poles)
         } else {
             gain_arg + zf.phase(w, x, ts) - pf.phase(w, x, ts)
+        }
+    };
+    // Continuous time: between neighbouring frequencies the phase of the factor jω − r
+    // (r = a + jb) moves by at most Δω·|a|/(a² + d²), d the distance from b to the interval
+    // (the largest slope of arctan((ω − b)/a) on it). When the sum over all factors is
+    // below `STEP_BOUND` < π, the true change is the principal value of the change of arg G
+    // and the phase is carried from the previous frequency with no reference needed.
+    // `slow_sum` = Σ 1/|a| bounds the sum with d = 0 (∞ with a root on the axis).
+    const STEP_BOUND: f64 = 2.5;
+    let axis: Vec<(f64, f64)> = zeros
+        .iter()
+        .chain(&poles)
+        .map(|r| (r.re.abs(), r.im))
+        .collect();
+    let slow_sum: f64 = axis.iter().map(|&(a, _)| 1.0 / a).sum();
+    let step_bound = |w0: f64, w1: f64| -> f64 {
+        let (lo, hi) = if w0 <= w1 { (w0, w1) } else { (w1, w0) };
+        let dw = hi - lo;
+        if dw * slow_sum < STEP_BOUND {
+            return dw * slow_sum;
+        }
+        let mut sum = 0.0;
+        for &(a, b) in &axis {
+            let d = (lo - b).max(b - hi).max(0.0);
+            sum += dw * a / (a * a + d * d);
+        }
+        // NaN (a root on the axis inside the interval) fails the test below.
+        sum
+    };
+    let mut previous: Option<(f64, f64, f64)> = None; // (ω, arg G, phase)
+    for &w in omega {
+        let (v, x) = match ts {
+            None => (
+                g.num().eval_jw(w) / g.den().eval_jw(w),
+                Complex64::new(0.0, w),
+            ),
+            Some(ts) => {
+                let x = Complex64::from_polar(1.0, w * ts);
+                (g.eval(x), x)
+            }
         };
-        let v = g.eval(x);
         let exact = v.arg();
-        let phase = exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round();
+        let carried = match previous {
+            Some((w0, arg0, phase0)) if ts.is_none() && exact.is_finite() => {
+                let bound = step_bound(w0, w);
+                (bound < STEP_BOUND).then(|| {
+                    let step = exact - arg0;
+                    phase0 + step - 2.0 * PI * (step / (2.0 * PI)).round()
+                })
+            }
+            _ => None,
+        };
+        let phase = carried.unwrap_or_else(|| {
+            let reference = reference(w, x);
+            exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round()
+        });
+        previous = Some((w, exact, phase));
         let mag2 = v.norm_sqr();
         let mag = if mag2.is_finite() && mag2 > f64::MIN_POSITIVE {
             mag2.sqrt()
@@ -337,6 +383,92 @@ pub(crate) fn factor_arg(w: f64, ts: Option<f64>, r: Complex64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The phase carried between neighbouring frequencies (when the slope bound allows) is
+    /// the phase the per-frequency branch reference gives, on random continuous systems with
+    /// lightly damped, unstable, integrating and imaginary-axis roots, on sorted, reversed,
+    /// shuffled and repeated grids.
+    #[test]
+    fn carried_phase_equals_the_reference_phase() {
+        let mut seed = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..200 {
+            let roots = |n: usize, next: &mut dyn FnMut() -> f64| {
+                let mut r = Vec::new();
+                while r.len() < n {
+                    let kind = next();
+                    let re = if kind < 0.1 {
+                        0.0
+                    } else if kind < 0.3 {
+                        -1e-3 * next()
+                    } else {
+                        (next() - 0.7) * 10.0
+                    };
+                    if r.len() + 2 <= n && next() < 0.6 {
+                        let im = 10.0 * next();
+                        r.push(Complex64::new(re, im));
+                        r.push(Complex64::new(re, -im));
+                    } else {
+                        r.push(Complex64::new(re, 0.0));
+                    }
+                }
+                r
+            };
+            let nz = (next() * 5.0) as usize;
+            let np = nz + 1 + (next() * 6.0) as usize;
+            let zeros = roots(nz, &mut next);
+            let poles = roots(np, &mut next);
+            let num = crate::Polynomial::from_roots(&zeros).unwrap();
+            let den = crate::Polynomial::from_roots(&poles).unwrap();
+            let g = TransferFunction::from_polynomials(num, den, None).unwrap();
+            let mut w = logspace(-3.0, 2.0, 400).unwrap();
+            match case % 4 {
+                1 => w.reverse(),
+                2 => {
+                    for i in (1..w.len()).rev() {
+                        let j = (next() * (i + 1) as f64) as usize;
+                        w.swap(i, j.min(i));
+                    }
+                }
+                3 => {
+                    let dup = w.clone();
+                    w.extend(dup);
+                }
+                _ => {}
+            }
+            let b = rational_bode(&g, &w).unwrap();
+            let (zeros, poles) = (
+                robust_roots(g.num()).unwrap(),
+                robust_roots(g.den()).unwrap(),
+            );
+            for (k, &wk) in w.iter().enumerate() {
+                let v = g.freq_response(wk);
+                if !(v.norm() > 1e-300 && v.norm() < 1e300) {
+                    continue;
+                }
+                let reference: f64 = zeros.iter().map(|r| factor_arg(wk, None, *r)).sum::<f64>()
+                    - poles.iter().map(|r| factor_arg(wk, None, *r)).sum::<f64>()
+                    + if g.num().leading() / g.den().leading() < 0.0 {
+                        PI
+                    } else {
+                        0.0
+                    };
+                let exact = v.arg();
+                let want = exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round();
+                assert!(
+                    (b.phase_deg[k] - want.to_degrees()).abs() < 1e-9,
+                    "case {case}, ω = {wk}: {} vs {}",
+                    b.phase_deg[k],
+                    want.to_degrees()
+                );
+            }
+        }
+    }
 
     /// The fast branch reference tracks the exact continuous factor phases to 2e-5 rad per
     /// factor, for stable, unstable, undamped and integrating roots, continuous and discrete.

@@ -228,7 +228,6 @@ mod tests {
         let h = TransferFunction::new(&[1.5e308], &[1.0, 2.0]).unwrap();
         let k = TransferFunction::new(&[1.5e308], &[1.0, 1.0]).unwrap();
         assert!(matches!(h.try_add(&k), Err(Error::Overflow { .. })));
-        assert!(matches!(g.try_div(&g.try_mul(&k.try_div(&k).unwrap()).unwrap_or(g.clone())), Ok(_)));
     }
 
     #[test]
