@@ -404,7 +404,7 @@ impl Polynomial {
     /// ```
     /// let p = kendali::Polynomial::new(&[1.0, 2.0])?;
     /// assert_eq!(p.try_scale(3.0)?.coeffs(), &[3.0, 6.0]);
-    /// assert!(p.try_scale(1e308)?.try_scale(10.0).is_err());
+    /// assert!(p.try_scale(1e308).is_err()); // 2e308 overflows
     /// # Ok::<(), kendali::Error>(())
     /// ```
     pub fn try_scale(&self, k: f64) -> Result<Self> {
