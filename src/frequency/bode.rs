@@ -32,7 +32,9 @@ use crate::{Error, Result, TransferFunction};
 /// # Errors
 /// [`Error::NonFinite`] for non-finite exponents, [`Error::InvalidParameter`] for `n < 2` or
 /// `stop ≤ start`, [`Error::TooLarge`] for `n` above
-/// [`MAX_GRID_POINTS`](crate::response::MAX_GRID_POINTS).
+/// [`MAX_GRID_POINTS`](crate::response::MAX_GRID_POINTS) (checked before allocating),
+/// [`Error::Overflow`] when 10^`start` or 10^`stop` is not a finite positive f64 (an
+/// exponent beyond about ±308).
 ///
 /// ```
 /// let w = kendali::frequency::logspace(-1.0, 1.0, 3)?;
@@ -42,6 +44,14 @@ use crate::{Error, Result, TransferFunction};
 /// ```
 pub fn logspace(start: f64, stop: f64, n: usize) -> Result<Vec<f64>> {
     let exponents = crate::response::linspace(start, stop, n)?;
+    for e in [start, stop] {
+        let w = 10f64.powf(e);
+        if !(w.is_finite() && w > 0.0) {
+            return Err(Error::Overflow {
+                what: "logspace frequency 10^exponent (beyond the range of f64)",
+            });
+        }
+    }
     Ok(exponents.into_iter().map(|e| 10f64.powf(e)).collect())
 }
 

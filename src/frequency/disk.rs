@@ -332,14 +332,17 @@ pub fn disk_margin(l: &TransferFunction, skew: f64) -> Result<DiskMargin> {
     // validate σ before any work
     DiskMargin::from_alpha(0.0, skew, f64::NAN)?;
     let (n, d) = (l.num(), l.den());
-    let closed = n + d; // numerator of 1 + L
+    let closed = n.try_add(d)?; // numerator of 1 + L
     if closed.is_zero() || closed.degree() < d.degree() {
         // 1 + L ≡ 0, or 1 + L(∞) = 0: S is not proper, the loop is ill-posed.
         return Ok(DiskMargin::unstable(skew));
     }
     let c = 0.5 * (skew - 1.0);
-    let shifted =
-        TransferFunction::from_polynomials(d + &closed.scale(c), closed, l.sample_time())?;
+    let shifted = TransferFunction::from_polynomials(
+        d.try_add(&closed.try_scale(c)?)?,
+        closed,
+        l.sample_time(),
+    )?;
     let ss = StateSpace::from_transfer_function(&shifted)?;
     if !ss.is_stable()? {
         return Ok(DiskMargin::unstable(skew));
