@@ -388,6 +388,27 @@ impl core::fmt::Display for SciOpt {
     }
 }
 
+/// A count computed in floating point (a duration over a step, plus one) as a `usize`:
+/// [`Error::TooLarge`] when it is NaN or above `limit`, so that no `as usize` saturates and no
+/// `+ 1` overflows before the limit is checked. Negative counts become 0.
+#[cfg(feature = "std")]
+pub(crate) fn check_count(what: &'static str, count: f64, limit: usize) -> Result<usize> {
+    if count <= limit as f64 {
+        Ok(count.max(0.0) as usize)
+    } else {
+        Err(Error::TooLarge {
+            what,
+            // NaN and counts beyond usize report usize::MAX
+            requested: if count < usize::MAX as f64 {
+                count as usize
+            } else {
+                usize::MAX
+            },
+            limit,
+        })
+    }
+}
+
 /// Checks that every value is finite; `what` names the input in the error.
 #[cfg(feature = "std")]
 pub(crate) fn check_finite(what: &'static str, values: &[f64]) -> Result<()> {

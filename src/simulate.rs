@@ -205,17 +205,11 @@ fn split_delay(delay: f64, ts: f64) -> Result<(usize, f64)> {
             (ratio - ratio.floor()).clamp(0.0, 1.0 - f64::EPSILON),
         )
     };
-    if whole > MAX_DELAY_SAMPLES as f64 {
-        return Err(Error::TooLarge {
-            what: "input delay in samples (delay / sample_time)",
-            requested: if whole < usize::MAX as f64 {
-                whole as usize
-            } else {
-                usize::MAX
-            },
-            limit: MAX_DELAY_SAMPLES,
-        });
-    }
+    crate::error::check_count(
+        "input delay in samples (delay / sample_time)",
+        whole,
+        MAX_DELAY_SAMPLES,
+    )?;
     Ok((whole as usize, fraction))
 }
 
@@ -579,18 +573,12 @@ impl SimulationOptions<'_> {
         // and an `as usize` would saturate, and N + 1 overflow.
         let intervals = (self.duration / ts).round();
         let limit = self.max_samples.min(usize::MAX - 1);
-        if intervals.is_nan() || intervals + 1.0 > limit as f64 {
-            return Err(Error::TooLarge {
-                what: "samples of the simulation (round(duration / sample_time) + 1)",
-                requested: if intervals < usize::MAX as f64 {
-                    intervals as usize + 1
-                } else {
-                    usize::MAX
-                },
-                limit,
-            });
-        }
-        let intervals = intervals as usize;
+        let intervals = crate::error::check_count(
+            "samples of the simulation (round(duration / sample_time) + 1)",
+            intervals + 1.0,
+            limit,
+        )?
+        .saturating_sub(1);
         if let Integrator::Rk4 { substeps } = self.integrator {
             let steps = intervals.checked_mul(substeps);
             if steps.is_none_or(|s| s > MAX_SIMULATION_STEPS) {

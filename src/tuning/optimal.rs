@@ -424,17 +424,11 @@ fn problem<'a>(
     let h = options.sample_time.unwrap_or(tau / 200.0);
     let horizon = options.horizon.unwrap_or(40.0 * tau);
     let steps = (horizon / h).ceil() + 1.0;
-    if !(steps <= MAX_CRITERION_STEPS as f64) {
-        return Err(Error::TooLarge {
-            what: "simulation steps of one criterion evaluation (horizon / sample_time + 1)",
-            requested: if steps < usize::MAX as f64 {
-                steps as usize
-            } else {
-                usize::MAX
-            },
-            limit: MAX_CRITERION_STEPS,
-        });
-    }
+    crate::error::check_count(
+        "simulation steps of one criterion evaluation (horizon / sample_time + 1)",
+        steps,
+        MAX_CRITERION_STEPS,
+    )?;
     let (lo, hi) = frequency_span(plant)?;
     Ok(Problem {
         plant,

@@ -297,17 +297,11 @@ pub fn relay_experiment(
         }
     }
     let steps = (duration / h).ceil() + 1.0;
-    if !(steps <= MAX_RELAY_SAMPLES as f64) {
-        return Err(Error::TooLarge {
-            what: "samples of the relay experiment (duration / sample_time + 1)",
-            requested: if steps < usize::MAX as f64 {
-                steps as usize
-            } else {
-                usize::MAX
-            },
-            limit: MAX_RELAY_SAMPLES,
-        });
-    }
+    crate::error::check_count(
+        "samples of the relay experiment (duration / sample_time + 1)",
+        steps,
+        MAX_RELAY_SAMPLES,
+    )?;
     let n = steps as usize;
     let mut sim = DelaySimulator::new(plant.rational(), plant.delay(), h, n)?;
     let mut y = Vec::with_capacity(n);
