@@ -138,8 +138,8 @@ impl StateSpace {
     /// unit white noise, and `‖g‖₂ = (∫ g(t)² dt)^½` for a SISO impulse response g.
     ///
     /// # Errors
-    /// [`Error::NotStable`] for an unstable model (the norm is infinite); the errors of the
-    /// Gramian.
+    /// [`Error::NotStable`] for an unstable model (the norm is infinite); [`Error::Overflow`]
+    /// when the norm (or an intermediate trace) exceeds f64; the errors of the Gramian.
     ///
     /// # Examples
     /// ```
@@ -155,7 +155,18 @@ impl StateSpace {
     pub fn h2_norm(&self) -> Result<f64> {
         if self.states() == 0 {
             return Ok(if self.is_discrete() {
-                self.d.norm()
+                // scaled Frobenius norm: `d.norm()` squares the entries and overflows for
+                // entries above 1e154 although the norm itself is representable
+                let scale = self.d.amax();
+                if scale == 0.0 {
+                    0.0
+                } else {
+                    let h2 = scale * (&self.d / scale).norm();
+                    if !h2.is_finite() {
+                        return Err(Error::Overflow { what: "H2 norm" });
+                    }
+                    h2
+                }
             } else if self.d.iter().all(|&v| v == 0.0) {
                 0.0
             } else {
@@ -177,10 +188,7 @@ impl StateSpace {
         // rounding can make a tiny trace negative
         let h2 = t.max(0.0).sqrt();
         if !h2.is_finite() {
-            return Err(Error::NonFinite {
-                what: "H2 norm (overflow)",
-                index: 0,
-            });
+            return Err(Error::Overflow { what: "H2 norm" });
         }
         Ok(h2)
     }
