@@ -924,6 +924,19 @@ fn check_signal_values(r: &[f64], y: &[f64], uy: &[f64]) -> Result<()> {
     Ok(())
 }
 
+/// [`check_signal_values`] for the set point and the input disturbance of a continuous
+/// simulation at a time between samples (the integrator evaluates them there).
+fn check_signals_at(options: &SimulationOptions<'_>, p: usize, m: usize, t: f64) -> Result<()> {
+    let (mut r, mut ud) = ([0.0; MAX_OUTPUTS], [0.0; MAX_INPUTS]);
+    for (i, v) in r.iter_mut().enumerate().take(p) {
+        *v = channel(&options.setpoint, i, t);
+    }
+    for (i, v) in ud.iter_mut().enumerate().take(m) {
+        *v = channel(&options.input_disturbance, i, t);
+    }
+    check_signal_values(&r[..p], &[], &ud[..m])
+}
+
 /// Records sized for `samples` entries, allocated up front; an allocation the system refuses
 /// (a raised `max_samples`) is [`Error::TooLarge`], not an abort.
 fn records<S>(samples: usize, p: usize, m: usize) -> Result<SimulationResult<S>> {
@@ -1228,7 +1241,9 @@ impl<P: NumericModel + ?Sized, K: NumericModel + ?Sized> OdeSystem for Augmented
 /// states; the records are still taken every `sample_time`.
 ///
 /// # Errors
-/// As [`simulate`], plus [`Error::DimensionMismatch`] when the controller's inputs/outputs do
+/// As [`simulate`] (including its per-sample [`Error::NonFinite`] checks of the set point,
+/// the disturbances, the output and the controller command), plus
+/// [`Error::DimensionMismatch`] when the controller's inputs/outputs do
 /// not match the plant's outputs/inputs, and [`Error::MethodNotApplicable`] for a finite rate
 /// limit or a plant or controller with dead time (a delay needs a history of the continuous
 /// signal: use [`simulate`] with a sampled controller).
@@ -1334,12 +1349,28 @@ where
             sys.offset[i] = off;
         }
         sys.signals(t, z.as_slice(), &mut y, &mut e, &mut u);
+        // the same per-sample checks as `simulate`: a non-finite signal is named here
+        // rather than ending as an integrator error
+        let (mut r, mut ud) = ([0.0; MAX_OUTPUTS], [0.0; MAX_INPUTS]);
+        for i in 0..p {
+            r[i] = channel(&options.setpoint, i, t);
+        }
+        for i in 0..m {
+            ud[i] = channel(&options.input_disturbance, i, t);
+        }
+        check_signal_values(&r[..p], &y[..p], &ud[..m])?;
+        if let Some(index) = u[..m].iter().position(|v| v.is_nan()) {
+            return Err(Error::NonFinite {
+                what: "controller output (a NaN command; index = plant input)",
+                index,
+            });
+        }
         out.t.push(t);
         for i in 0..p {
             let noise_free = y[i] - sys.offset[i] + channel(&options.output_disturbance, i, t);
             out.y[i].push(noise_free);
             out.measured[i].push(y[i]);
-            out.r[i].push(channel(&options.setpoint, i, t));
+            out.r[i].push(r[i]);
         }
         for i in 0..m {
             out.u[i].push(u[i]);
@@ -1353,13 +1384,22 @@ where
             Some(d) => {
                 let res = d.advance(&sys, t, &mut z, t_next);
                 let budget = add_stats(&mut out.stats, d.stats());
+                if res.is_err() {
+                    // name a non-finite signal inside the step rather than the integrator
+                    check_signals_at(options, p, m, t + 0.5 * ts)?;
+                    check_signals_at(options, p, m, t_next)?;
+                }
                 res?;
                 budget?;
             }
             None => {
                 let h = ts / substeps as f64;
                 for j in 0..substeps {
-                    rk4.step(&sys, t + j as f64 * h, &mut z, h);
+                    let tj = t + j as f64 * h;
+                    // the RK4 stages sample the signals at tj + h/2 and tj + h
+                    check_signals_at(options, p, m, tj + 0.5 * h)?;
+                    check_signals_at(options, p, m, tj + h)?;
+                    rk4.step(&sys, tj, &mut z, h);
                 }
                 out.stats.rhs_evaluations += 4 * substeps;
                 out.stats.accepted_steps += substeps;

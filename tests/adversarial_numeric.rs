@@ -671,6 +671,39 @@ fn cases() -> Vec<Case> {
                 .map(|t| vec![t.root_distribution().rhp as f64])
         );
     }
+    for n in [50u32, 100] {
+        case!(
+            format!("try_is_hurwitz (s+1)^{n} lost accuracy"),
+            Err("LostAccuracy"),
+            move || kendali::stability::try_is_hurwitz(poly(&[1.0, 1.0])?.try_pow(n)?.coeffs())
+                .map(|b| vec![f64::from(u8::from(b))])
+        );
+        case!(
+            format!("is_hurwitz (s+1)^{n} is not a wrong true"),
+            Finite,
+            move || {
+                let p = poly(&[1.0, 1.0])?.try_pow(n)?;
+                // the answer is `false` ("not shown Hurwitz"), never a sign-noise verdict
+                Ok(vec![f64::from(u8::from(kendali::stability::is_hurwitz(p.coeffs())))])
+            }
+        );
+    }
+    case!("try_is_hurwitz (s+1)^10", Finite, || {
+        let b = kendali::stability::try_is_hurwitz(poly(&[1.0, 1.0])?.try_pow(10)?.coeffs())?;
+        Ok(vec![if b { 0.0 } else { f64::NAN }])
+    });
+    case!("try_is_hurwitz 1e300 coefficients", Safe, || {
+        kendali::stability::try_is_hurwitz(&[1.0, 1e300, 1e300, 1.0])
+            .map(|b| vec![f64::from(u8::from(b))])
+    });
+    case!("try_derivative 1e308 s^2", Err("Overflow"), || poly(&[
+        1e308, 0.0, 0.0
+    ])?
+    .try_derivative()
+    .map(|p| p.coeffs().to_vec()));
+    case!("try_derivative 1e300 s^2", Finite, || poly(&[1e300, 0.0, 0.0])?
+        .try_derivative()
+        .map(|p| p.coeffs().to_vec()));
     case!("routh (s+1)^10 stable", Finite, || {
         let d = RouthTable::new(&poly(&[1.0, 1.0])?.try_pow(10)?)?.root_distribution();
         Ok(vec![if d.rhp == 0 && d.lhp == 10 {

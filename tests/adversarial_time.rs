@@ -613,6 +613,32 @@ fn simulate_cases(c: &mut Corpus) {
             Ok(r.y(0).to_vec())
         },
     );
+    for (name, in_setpoint) in [("set point", true), ("input disturbance", false)] {
+        c.add(
+            format!("simulate_continuous non-finite {name} at t = 0.6"),
+            Class::Err("NonFinite"),
+            move || {
+                let pi = LtiModel::new(
+                    TransferFunction::new(&[10.0, 40.0], &[1.0, 0.0])?.to_state_space()?,
+                )?;
+                let bad = |t: f64| if t > 0.55 { f64::NAN } else { 1.0 };
+                let (sp, di) = if in_setpoint {
+                    (Signal::function(bad), Signal::Zero)
+                } else {
+                    (Signal::step(0.0, 1.0), Signal::function(move |t| bad(t) - 1.0))
+                };
+                let o = SimulationOptions {
+                    duration: 1.0,
+                    sample_time: 0.1,
+                    setpoint: vec![sp],
+                    input_disturbance: vec![di],
+                    ..Default::default()
+                };
+                let r = simulate_continuous(&DcMotor::published(), &pi, vec![0.0; 3], &o)?;
+                Ok(r.y(0).to_vec())
+            },
+        );
+    }
 }
 
 // ---------------------------------------------------------------------------------------

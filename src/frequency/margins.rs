@@ -424,9 +424,9 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
         .try_add(&ni.try_mul(&ni)?)?
         .try_add(&cross)?;
     let t = c
-        .derivative()
+        .try_derivative()?
         .try_mul(&a)?
-        .try_sub(&c.try_mul(&a.derivative())?)?;
+        .try_sub(&c.try_mul(&a.try_derivative()?)?)?;
     // d/dx ln|1 + L(jx)|² = 2·Re(j·M'/M − j·D'/D) with M = N + D.
     let m = f.num.try_add(&f.den)?;
     let slope = |x: f64| {

@@ -298,18 +298,42 @@ impl Polynomial {
     /// assert_eq!(p.derivative().coeffs(), &[2.0, 3.0]);
     /// # Ok::<(), kendali::Error>(())
     /// ```
+    ///
+    /// # Panics
+    /// If a coefficient times its power overflows f64 (coefficients near 1.8e308 over the
+    /// degree); [`Polynomial::try_derivative`] returns an error instead.
     #[must_use]
+    #[track_caller]
     pub fn derivative(&self) -> Self {
+        match self.try_derivative() {
+            Ok(d) => d,
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    /// The derivative dp/ds, checked: [`Error::Overflow`] when a coefficient times its power
+    /// exceeds f64 (the checked form of [`Polynomial::derivative`]).
+    ///
+    /// # Errors
+    /// [`Error::Overflow`] as above.
+    ///
+    /// ```
+    /// let p = kendali::Polynomial::new(&[1.0, 3.0, 2.0])?;
+    /// assert_eq!(p.try_derivative()?.coeffs(), &[2.0, 3.0]);
+    /// assert!(kendali::Polynomial::new(&[1e308, 0.0, 0.0])?.try_derivative().is_err());
+    /// # Ok::<(), kendali::Error>(())
+    /// ```
+    pub fn try_derivative(&self) -> Result<Self> {
         let n = self.degree();
         if n == 0 {
-            return Self::zero();
+            return Ok(Self::zero());
         }
-        let c = self.coeffs[..n]
+        let c: Vec<f64> = self.coeffs[..n]
             .iter()
             .enumerate()
             .map(|(i, &c)| c * (n - i) as f64)
             .collect();
-        Self::from_vec_unchecked(c)
+        ops::checked("derivative", c)
     }
 
     /// Division with remainder: `self = q·divisor + r` with deg r < deg divisor.

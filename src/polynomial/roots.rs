@@ -193,7 +193,9 @@ fn quadratic_roots(b: f64, c: f64) -> [Complex64; 2] {
 
 /// Newton polishing that keeps conjugate pairs exact and only accepts improving steps.
 fn polish(p: &Polynomial, roots: &mut [Complex64]) {
-    let dp = p.derivative();
+    let Ok(dp) = p.try_derivative() else {
+        return; // a derivative beyond f64: keep the unpolished roots
+    };
     let mut i = 0;
     while i < roots.len() {
         let z = roots[i];
@@ -264,7 +266,7 @@ fn robust_roots_with(p: &Polynomial, polish_all: bool) -> Result<Vec<Complex64>>
             let scale = p.coeffs().iter().map(|c| c.abs()).fold(0.0, f64::max) / p.leading().abs();
             let c = 0.1037 * scale.powf(1.0 / p.degree().max(1) as f64).max(1e-3);
             let q = shift(p, c);
-            let dp = p.derivative();
+            let dp = p.try_derivative()?;
             Ok(q.roots()?
                 .into_iter()
                 .map(|t| {
@@ -305,7 +307,7 @@ pub(crate) fn real_roots(p: &Polynomial) -> Result<Vec<f64>> {
     if p.degree() == 0 {
         return Ok(Vec::new());
     }
-    let dp = p.derivative();
+    let dp = p.try_derivative()?;
     let mut out = Vec::new();
     for z in robust_roots_with(p, false)? {
         if z.im.abs() > 1e-7 * z.norm().max(1.0) {

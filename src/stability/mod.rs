@@ -35,4 +35,4 @@ pub use parametric::{
     loop_stable_gains, stable_gains, ultimate_gain, AffinePolynomial, GainInterval,
     ParametricRouth, StableGainSet, UltimateGain,
 };
-pub use routh::{is_hurwitz, RootDistribution, RouthTable};
+pub use routh::{is_hurwitz, try_is_hurwitz, RootDistribution, RouthTable};

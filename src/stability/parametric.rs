@@ -355,7 +355,7 @@ fn crossing_frequency(p: &Polynomial) -> Result<Option<f64>> {
         return Ok(None);
     }
     // Refine ω: p(jω) = 0 ⇒ Re and Im vanish; Newton on the complex derivative.
-    let dp = p.derivative();
+    let dp = p.try_derivative()?;
     let mut s = num_complex::Complex64::new(0.0, z.im);
     for _ in 0..3 {
         let d = dp.eval_complex(s);

@@ -354,8 +354,8 @@ pub fn breakaway_points(g: &TransferFunction) -> Result<Vec<BreakPoint>> {
     check_proper(g, "breakaway_points")?;
     let (n, d) = (g.num(), g.den());
     let p = n
-        .try_mul(&d.derivative())?
-        .try_sub(&n.derivative().try_mul(d)?)?;
+        .try_mul(&d.try_derivative()?)?
+        .try_sub(&n.try_derivative()?.try_mul(d)?)?;
     if p.is_zero() {
         return Ok(Vec::new());
     }

@@ -785,6 +785,11 @@ const STACK_DEGREE: usize = 63;
 /// zero counts as zero, as in [`RouthTable`], so polynomials within rounding of the stability
 /// boundary are reported as not stable.
 ///
+/// `true` is certain. Where floating point cannot determine a first-column sign (high
+/// degree, e.g. (s + 1)⁵⁰, see [`RouthTable`]'s *Accuracy*) the answer is `false` ("not
+/// shown to be Hurwitz"), never a wrong `true`; [`try_is_hurwitz`] tells this case apart with
+/// [`Error::LostAccuracy`].
+///
 /// ```
 /// use kendali::stability::is_hurwitz;
 /// assert!(is_hurwitz(&[1.0, 3.0, 3.0, 1.0]));
@@ -794,64 +799,123 @@ const STACK_DEGREE: usize = 63;
 /// ```
 #[must_use]
 pub fn is_hurwitz(coeffs: &[f64]) -> bool {
+    try_is_hurwitz(coeffs).unwrap_or(false)
+}
+
+/// [`is_hurwitz`] with the rounding-error check of [`RouthTable`]: `Ok(true)` when every
+/// root of `coeffs[0]·sⁿ + … + coeffs[n]` is certainly in the open left half-plane, `Ok(false)`
+/// when the polynomial is certainly not Hurwitz (a first-column entry of the wrong sign or
+/// zero, a non-finite or zero input), [`Error::LostAccuracy`] when the sign of a
+/// first-column entry is within its propagated rounding-error bound (at least
+/// [`ROUTH_MAX_RELATIVE_ERROR`] of its magnitude, e.g. for (s + 1)⁵⁰), so neither answer
+/// can be given. Like `is_hurwitz` it does not allocate for degrees up to 63.
+///
+/// # Errors
+/// [`Error::LostAccuracy`] as above; [`Error::Overflow`] when an entry of the table
+/// overflows f64.
+///
+/// ```
+/// use kendali::stability::try_is_hurwitz;
+/// use kendali::Polynomial;
+/// assert!(try_is_hurwitz(&[1.0, 3.0, 3.0, 1.0])?);
+/// assert!(!try_is_hurwitz(&[1.0, 1.0, 4.0, 6.0])?);
+/// let p = Polynomial::new(&[1.0, 1.0])?.try_pow(50)?;
+/// assert!(try_is_hurwitz(p.coeffs()).is_err()); // signs lost to cancellation
+/// # Ok::<(), kendali::Error>(())
+/// ```
+pub fn try_is_hurwitz(coeffs: &[f64]) -> crate::Result<bool> {
     let Some(first) = coeffs.iter().position(|&c| c != 0.0) else {
-        return false;
+        return Ok(false);
     };
     let c = &coeffs[first..];
     if c.iter().any(|v| !v.is_finite()) {
-        return false;
+        return Ok(false);
     }
     let n = c.len() - 1;
     if n == 0 {
-        return true;
+        return Ok(true);
     }
     let w = n / 2 + 1;
     if n <= STACK_DEGREE {
-        let mut a = [0.0f64; STACK_DEGREE / 2 + 2];
-        let mut b = [0.0f64; STACK_DEGREE / 2 + 2];
-        hurwitz_rows(c, &mut a[..w + 1], &mut b[..w + 1])
+        let mut buf = [[0.0f64; STACK_DEGREE / 2 + 2]; 4];
+        let [a, b, da, db] = &mut buf;
+        hurwitz_rows(c, [&mut a[..w + 1], &mut b[..w + 1], &mut da[..w + 1], &mut db[..w + 1]])
     } else {
         let mut a = vec![0.0; w + 1];
         let mut b = vec![0.0; w + 1];
-        hurwitz_rows(c, &mut a, &mut b)
+        let mut da = vec![0.0; w + 1];
+        let mut db = vec![0.0; w + 1];
+        hurwitz_rows(c, [&mut a, &mut b, &mut da, &mut db])
     }
 }
 
-fn hurwitz_rows(c: &[f64], a: &mut [f64], b: &mut [f64]) -> bool {
+fn hurwitz_rows(c: &[f64], [a, b, da, db]: [&mut [f64]; 4]) -> crate::Result<bool> {
+    let lost = |estimate: f64| Error::LostAccuracy {
+        what: "Hurwitz test (the sign of a first-column entry is within its rounding error)",
+        estimate,
+    };
+    let u = f64::EPSILON / 2.0;
     let n = c.len() - 1;
     let sign = c[0].signum();
-    a.fill(0.0);
-    b.fill(0.0);
+    for r in [&mut *a, &mut *b, &mut *da, &mut *db] {
+        r.fill(0.0);
+    }
     for (j, v) in c.iter().step_by(2).enumerate() {
         a[j] = *v;
     }
     for (j, v) in c.iter().skip(1).step_by(2).enumerate() {
         b[j] = *v;
     }
-    let (mut a, mut b) = (a, b); // a = row i−2, b = row i−1
+    // a = row i−2, b = row i−1; da, db their absolute rounding-error bounds
+    let (mut a, mut b, mut da, mut db) = (a, b, da, db);
     for i in 1..=n {
+        // the bound of b[0] must leave its sign determined
+        let rel = db[0] / b[0].abs();
+        if rel.is_nan() || rel >= ROUTH_MAX_RELATIVE_ERROR {
+            return if b[0] == 0.0 && db[0] == 0.0 {
+                Ok(false)
+            } else {
+                Err(lost(if rel.is_nan() { f64::INFINITY } else { rel }))
+            };
+        }
         if b[0] * sign <= 0.0 {
-            return false;
+            return Ok(false);
         }
         if i == n {
             break;
         }
         let len = (n - i - 1) / 2 + 1;
-        let (a0, b0) = (a[0], b[0]);
+        let (a0, b0, da0, db0) = (a[0], b[0], da[0], db[0]);
         for j in 0..len {
-            let (t1, t2) = (b0 * a[j + 1], a0 * b[j + 1]);
+            let (a1, b1) = (a[j + 1], b[j + 1]);
+            let (t1, t2) = (b0 * a1, a0 * b1);
             let d = t1 - t2;
+            let num = a1.abs() * db0
+                + b0.abs() * da[j + 1]
+                + b1.abs() * da0
+                + a0.abs() * db[j + 1]
+                + 2.0 * u * (t1.abs() + t2.abs());
             // Same zero test as RouthTable: cancellation below ROUTH_ZERO_TOL is a zero.
-            a[j] = if d.abs() <= ROUTH_ZERO_TOL * (t1.abs() + t2.abs()) {
-                0.0
+            let (v, e) = if d.abs() <= ROUTH_ZERO_TOL * (t1.abs() + t2.abs()) {
+                (0.0, 0.0)
             } else {
-                d / b0
+                let v = d / b0;
+                (v, num / b0.abs() + v.abs() * (db0 / b0.abs() + u))
             };
+            if !v.is_finite() {
+                return Err(Error::Overflow {
+                    what: "Hurwitz test (a Routh-table entry)",
+                });
+            }
+            a[j] = v;
+            da[j] = e;
         }
         a[len..].fill(0.0);
+        da[len..].fill(0.0);
         core::mem::swap(&mut a, &mut b);
+        core::mem::swap(&mut da, &mut db);
     }
-    true
+    Ok(true)
 }
 
 #[cfg(test)]
