@@ -593,6 +593,50 @@ fn cases() -> Vec<Case> {
         )
         .map(|k| vec![k[(0, 0)]])
     });
+    fn huge_ss() -> Result<StateSpace, Error> {
+        let n = MAX_ORDER + 1;
+        StateSpace::new(
+            DMatrix::from_diagonal_element(n, n, -1.0),
+            DMatrix::from_element(n, 1, 1.0),
+            DMatrix::from_element(1, n, 1.0),
+            DMatrix::zeros(1, 1),
+        )
+    }
+    case!("h2_norm above MAX_ORDER", Err("TooLarge"), || huge_ss()?
+        .h2_norm()
+        .map(|h| vec![h]));
+    case!("hinf_norm above MAX_ORDER", Err("TooLarge"), || huge_ss()?
+        .hinf_norm()
+        .map(|h| vec![h.norm]));
+    case!("zeros above MAX_ORDER", Err("TooLarge"), || huge_ss()?
+        .zeros()
+        .map(|z| cvals(&z)));
+    case!("hsv above MAX_ORDER", Err("TooLarge"), || huge_ss()?
+        .hankel_singular_values());
+    case!("balanced_truncation above MAX_ORDER", Err("TooLarge"), || huge_ss()?
+        .balanced_truncation(1, Truncation::Truncate)
+        .map(|t| mvals(t.model.a())));
+    case!("minimal_realization above MAX_ORDER", Err("TooLarge"), || huge_ss()?
+        .minimal_realization(1e-9)
+        .map(|s| vec![s.states() as f64]));
+    case!("ctrb gramian above MAX_ORDER", Err("TooLarge"), || huge_ss()?
+        .controllability_gramian()
+        .map(|m| vec![m[(0, 0)]]));
+    case!("lqr above MAX_ORDER", Err("TooLarge"), || lqr(
+        &huge_ss()?,
+        &eye(MAX_ORDER + 1),
+        &m1(1.0)
+    )
+    .map(|s| vec![s.k[(0, 0)]]));
+    case!("lqe above MAX_ORDER", Err("TooLarge"), || lqe(
+        &huge_ss()?,
+        &eye(MAX_ORDER + 1),
+        &m1(1.0)
+    )
+    .map(|s| vec![s.l[(0, 0)]]));
+    case!("tfm from_state_space above MAX_ORDER", Safe, || {
+        TransferFunctionMatrix::from_state_space(&huge_ss()?).map(|g| vec![g.outputs() as f64])
+    });
     case!("tfm zeros huge", Err("TooLarge"), || TransferFunctionMatrix::zeros(
         1 << 16,
         1 << 16,
