@@ -560,6 +560,123 @@ fn cases() -> Vec<Case> {
     )
     .map(|p| mvals(&p.gain)));
 
+    // ---- options ----
+    use kendali::design::{lqe_with, LqeOptions};
+    use kendali::matrix_equations::{care_with, dare_with, RiccatiOptions};
+    case!("care refinement_steps usize::MAX", Finite, || care_with(
+        &m2([0.0, 1.0, -2.0, -3.0]),
+        &dmatrix![0.0; 1.0],
+        &eye(2),
+        &m1(1.0),
+        &RiccatiOptions {
+            refinement_steps: usize::MAX,
+            ..Default::default()
+        }
+    )
+    .map(|s| mvals(&s.x)));
+    case!("dare refinement_steps usize::MAX", Finite, || dare_with(
+        &m2([0.5, 1.0, 0.0, 0.9]),
+        &dmatrix![0.0; 1.0],
+        &eye(2),
+        &m1(1.0),
+        &RiccatiOptions {
+            refinement_steps: usize::MAX,
+            ..Default::default()
+        }
+    )
+    .map(|s| mvals(&s.x)));
+    for (n, x) in [("nan", f64::NAN), ("inf", f64::INFINITY)] {
+        case!(format!("care cross term {n}"), Err("NonFinite"), move || care_with(
+            &m1(1.0),
+            &m1(1.0),
+            &m1(1.0),
+            &m1(1.0),
+            &RiccatiOptions {
+                cross_term: Some(m1(x)),
+                ..Default::default()
+            }
+        )
+        .map(|s| mvals(&s.x)));
+        case!(format!("lqe noise_input {n}"), Err("NonFinite"), move || lqe_with(
+            &plant()?,
+            &m1(1.0),
+            &m1(1.0),
+            &LqeOptions {
+                noise_input: Some(dmatrix![0.0; x]),
+                ..Default::default()
+            }
+        )
+        .map(|s| mvals(&s.l)));
+        case!(format!("lqe cross_covariance {n}"), Err("NonFinite"), move || lqe_with(
+            &plant()?,
+            &eye(2),
+            &m1(1.0),
+            &LqeOptions {
+                cross_covariance: Some(dmatrix![x; 0.0]),
+                ..Default::default()
+            }
+        )
+        .map(|s| mvals(&s.l)));
+    }
+    case!("care cross term wrong size", Err("DimensionMismatch"), || care_with(
+        &m1(1.0),
+        &m1(1.0),
+        &m1(1.0),
+        &m1(1.0),
+        &RiccatiOptions {
+            cross_term: Some(eye(2)),
+            ..Default::default()
+        }
+    )
+    .map(|s| mvals(&s.x)));
+    case!("lqe noise_input wrong rows", Err("DimensionMismatch"), || lqe_with(
+        &plant()?,
+        &m1(1.0),
+        &m1(1.0),
+        &LqeOptions {
+            noise_input: Some(dmatrix![1.0; 1.0; 1.0]),
+            ..Default::default()
+        }
+    )
+    .map(|s| mvals(&s.l)));
+    case!("lqi R wrong", Err("DimensionMismatch"), || lqi(&plant()?, &eye(3), &eye(2))
+        .map(|s| mvals(&s.k)));
+    case!("lqg_regulator L nan", Err("NonFinite"), || lqg_regulator(
+        &plant()?,
+        &dmatrix![1.0, 1.0],
+        &dmatrix![f64::NAN; 1.0]
+    )
+    .map(|g| mvals(g.a())));
+    case!("place repeated poles beyond inputs", Safe, || place(
+        &m2([0.0, 1.0, 0.0, 0.0]),
+        &dmatrix![0.0; 1.0],
+        &[C::new(-1.0, 0.0), C::new(-1.0, 0.0)]
+    )
+    .map(|p| mvals(&p.gain)));
+    case!("place poles 1e300 apart", Safe, || place(
+        &m2([0.0, 1.0, 0.0, 0.0]),
+        &dmatrix![0.0; 1.0],
+        &[C::new(-1e300, 0.0), C::new(-1e-300, 0.0)]
+    )
+    .map(|p| mvals(&p.gain)));
+    case!("acker poles -1e200 (gain overflows)", Safe, || acker(
+        &m2([0.0, 1.0, 0.0, 0.0]),
+        &dmatrix![0.0; 1.0],
+        &[C::new(-1e200, 0.0), C::new(-1e200, 0.0)]
+    )
+    .map(|k| mvals(&k)));
+    case!("tfm to_state_space 1e300 gains", Safe, || {
+        let g = TransferFunction::new(&[1e300], &[1.0, 1e-300])?;
+        TransferFunctionMatrix::new(vec![vec![g.clone(), g]])?
+            .to_state_space()
+            .map(|s| mvals(s.a()).into_iter().chain(mvals(s.c())).collect())
+    });
+    case!("tfm dc_gain of integrator", Safe, || {
+        let g = TransferFunction::new(&[1.0], &[1.0, 0.0])?;
+        let d = TransferFunctionMatrix::from_siso(g).dc_gain();
+        Ok(mvals(&d).into_iter().filter(|v| !v.is_infinite()).collect())
+    });
+
     // ---- huge sizes: rejected before allocating ----
     let big = MAX_ORDER + 1;
     case!("lyap above MAX_ORDER", Err("TooLarge"), move || lyap(
