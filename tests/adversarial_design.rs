@@ -102,7 +102,11 @@ fn cases() -> Vec<Case> {
     use Class::*;
 
     for (n, x) in SPECIALS {
-        let bad = if x.is_finite() { Safe } else { Err("NonFinite") };
+        let bad = if x.is_finite() {
+            Safe
+        } else {
+            Err("NonFinite")
+        };
         // ---- matrix equations ----
         case!(format!("lyap A[0,0]={n}"), bad, move || lyap(
             &m2([x, 1.0, 0.0, -2.0]),
@@ -174,22 +178,42 @@ fn cases() -> Vec<Case> {
             &m1(1.0)
         )
         .map(|s| mvals(&s.k)));
-        case!(format!("lqr R={n}"), bad, move || lqr(&plant()?, &eye(2), &m1(x))
-            .map(|s| mvals(&s.k)));
-        case!(format!("dlqr R={n}"), bad, move || dlqr(&dplant()?, &eye(2), &m1(x))
-            .map(|s| mvals(&s.k)));
+        case!(format!("lqr R={n}"), bad, move || lqr(
+            &plant()?,
+            &eye(2),
+            &m1(x)
+        )
+        .map(|s| mvals(&s.k)));
+        case!(format!("dlqr R={n}"), bad, move || dlqr(
+            &dplant()?,
+            &eye(2),
+            &m1(x)
+        )
+        .map(|s| mvals(&s.k)));
         case!(format!("lqi Q={n}"), bad, move || lqi(
             &plant()?,
             &DMatrix::from_diagonal_element(3, 3, x),
             &m1(1.0)
         )
         .map(|s| mvals(&s.k)));
-        case!(format!("lqe Qn={n}"), bad, move || lqe(&plant()?, &m2([x, 0.0, 0.0, 1.0]), &m1(1.0))
-            .map(|s| mvals(&s.l)));
-        case!(format!("lqe Rn={n}"), bad, move || lqe(&plant()?, &eye(2), &m1(x))
-            .map(|s| mvals(&s.l)));
-        case!(format!("dlqe Rn={n}"), bad, move || dlqe(&dplant()?, &eye(2), &m1(x))
-            .map(|s| mvals(&s.l)));
+        case!(format!("lqe Qn={n}"), bad, move || lqe(
+            &plant()?,
+            &m2([x, 0.0, 0.0, 1.0]),
+            &m1(1.0)
+        )
+        .map(|s| mvals(&s.l)));
+        case!(format!("lqe Rn={n}"), bad, move || lqe(
+            &plant()?,
+            &eye(2),
+            &m1(x)
+        )
+        .map(|s| mvals(&s.l)));
+        case!(format!("dlqe Rn={n}"), bad, move || dlqe(
+            &dplant()?,
+            &eye(2),
+            &m1(x)
+        )
+        .map(|s| mvals(&s.l)));
         case!(format!("lqg q={n}"), bad, move || lqg(
             &plant()?,
             &m2([x, 0.0, 0.0, 1.0]),
@@ -228,10 +252,9 @@ fn cases() -> Vec<Case> {
             &[C::new(-1.0, 0.0), C::new(-2.0, 0.0)]
         )
         .map(|k| mvals(&k)));
-        case!(format!("fixed_matrix {n}"), bad, move || fixed_matrix::<1, 2>(&dmatrix![
-            x, 1.0
-        ])
-        .map(|a| a[0].to_vec()));
+        case!(format!("fixed_matrix {n}"), bad, move || {
+            fixed_matrix::<1, 2>(&dmatrix![x, 1.0]).map(|a| a[0].to_vec())
+        });
         // ---- MIMO analysis (the model is built with a large but finite entry) ----
         if x.is_finite() {
             let a = [0.0, 1.0, -x.abs(), -3.0];
@@ -274,9 +297,10 @@ fn cases() -> Vec<Case> {
                     .map(|s| mvals(s.d()))
             });
         } else {
-            case!(format!("ss freq_response omega={n}"), Safe, move || plant()?
-                .freq_response(x)
-                .map(|m| m.iter().flat_map(|z| [z.re, z.im]).collect()));
+            case!(format!("ss freq_response omega={n}"), Safe, move || plant(
+            )?
+            .freq_response(x)
+            .map(|m| m.iter().flat_map(|z| [z.re, z.im]).collect()));
             case!(format!("ss sigma omega={n}"), Safe, move || plant()?
                 .sigma(&[x])
                 .map(|s| s.concat()));
@@ -304,43 +328,56 @@ fn cases() -> Vec<Case> {
     fn e() -> DMatrix<f64> {
         DMatrix::zeros(0, 0)
     }
-    case!("lyap 0x0", Safe, move || lyap(&e(), &e()).map(|m| mvals(&m)));
-    case!("dlyap 0x0", Safe, move || dlyap(&e(), &e()).map(|m| mvals(&m)));
-    case!("sylvester 0x0", Safe, move || sylvester(&e(), &e(), &e()).map(|m| mvals(&m)));
-    case!("care 0x0", Safe, move || care(&e(), &e(), &e(), &e()).map(|s| mvals(&s.x)));
-    case!("dare 0x0", Safe, move || dare(&e(), &e(), &e(), &e()).map(|s| mvals(&s.x)));
-    case!("place 0x0", Safe, move || place(&e(), &e(), &[]).map(|p| mvals(&p.gain)));
-    case!("acker 0x0", Safe, move || acker(&e(), &e(), &[]).map(|k| mvals(&k)));
-    case!("fixed_matrix 0x0", Safe, move || fixed_matrix::<0, 0>(&e()).map(|_| vec![]));
-    case!("tfm new empty", Safe, || TransferFunctionMatrix::new(vec![])
-        .map(|g| vec![g.outputs() as f64]));
+    case!("lyap 0x0", Safe, move || lyap(&e(), &e())
+        .map(|m| mvals(&m)));
+    case!("dlyap 0x0", Safe, move || dlyap(&e(), &e())
+        .map(|m| mvals(&m)));
+    case!("sylvester 0x0", Safe, move || sylvester(&e(), &e(), &e())
+        .map(|m| mvals(&m)));
+    case!("care 0x0", Safe, move || care(&e(), &e(), &e(), &e())
+        .map(|s| mvals(&s.x)));
+    case!("dare 0x0", Safe, move || dare(&e(), &e(), &e(), &e())
+        .map(|s| mvals(&s.x)));
+    case!("place 0x0", Safe, move || place(&e(), &e(), &[])
+        .map(|p| mvals(&p.gain)));
+    case!("acker 0x0", Safe, move || acker(&e(), &e(), &[])
+        .map(|k| mvals(&k)));
+    case!("fixed_matrix 0x0", Safe, move || fixed_matrix::<0, 0>(&e())
+        .map(|_| vec![]));
+    case!("tfm new empty", Safe, || TransferFunctionMatrix::new(
+        vec![]
+    )
+    .map(|g| vec![g.outputs() as f64]));
     case!("tfm new ragged", Err("DimensionMismatch"), || {
         let g = TransferFunction::new(&[1.0], &[1.0, 1.0])?;
         TransferFunctionMatrix::new(vec![vec![g.clone(), g.clone()], vec![g]])
             .map(|g| vec![g.outputs() as f64])
     });
-    case!("tfm identity 0", Safe, || TransferFunctionMatrix::identity(0, None)
-        .map(|g| vec![g.outputs() as f64]));
-    case!("tfm poles of 0x0", Safe, || TransferFunctionMatrix::zeros(0, 0, None)?
-        .poles()
-        .map(|p| cvals(&p)));
-    case!("static gain h2 (no states) is exactly inf", Finite, || StateSpace::new(
-        e(),
-        DMatrix::zeros(0, 1),
-        DMatrix::zeros(1, 0),
-        m1(2.0)
+    case!("tfm identity 0", Safe, || TransferFunctionMatrix::identity(
+        0, None
+    )
+    .map(|g| vec![g.outputs() as f64]));
+    case!("tfm poles of 0x0", Safe, || TransferFunctionMatrix::zeros(
+        0, 0, None
     )?
-    .h2_norm()
-    .map(|h| vec![if h == f64::INFINITY { 0.0 } else { f64::NAN }]));
-    case!("discrete static gain D=1e200 h2", Finite, || StateSpace::new_discrete(
-        e(),
-        DMatrix::zeros(0, 2),
-        DMatrix::zeros(1, 0),
-        dmatrix![1e200, 1e200],
-        0.1
-    )?
-    .h2_norm()
-    .map(|h| vec![h]));
+    .poles()
+    .map(|p| cvals(&p)));
+    case!("static gain h2 (no states) is exactly inf", Finite, || {
+        StateSpace::new(e(), DMatrix::zeros(0, 1), DMatrix::zeros(1, 0), m1(2.0))?
+            .h2_norm()
+            .map(|h| vec![if h == f64::INFINITY { 0.0 } else { f64::NAN }])
+    });
+    case!("discrete static gain D=1e200 h2", Finite, || {
+        StateSpace::new_discrete(
+            e(),
+            DMatrix::zeros(0, 2),
+            DMatrix::zeros(1, 0),
+            dmatrix![1e200, 1e200],
+            0.1,
+        )?
+        .h2_norm()
+        .map(|h| vec![h])
+    });
     case!("discrete D=1e200 h2", Safe, || StateSpace::new_discrete(
         m1(0.5),
         m1(1.0),
@@ -388,12 +425,24 @@ fn cases() -> Vec<Case> {
         &m1(1e-300)
     )
     .map(|s| mvals(&s.k).into_iter().chain(mvals(&s.x)).collect()));
-    case!("care R=1e-300", Safe, || care(&m1(1.0), &m1(1.0), &m1(1.0), &m1(1e-300))
-        .map(|s| mvals(&s.k).into_iter().chain(mvals(&s.x)).collect()));
-    case!("dare B=1e200", Safe, || dare(&m1(0.5), &m1(1e200), &m1(1.0), &m1(1.0))
-        .map(|s| mvals(&s.k).into_iter().chain(mvals(&s.x)).collect()));
-    case!("lyap Q=1e308", Safe, || lyap(&m1(-1e-10), &m1(1e308)).map(|m| mvals(&m)));
-    case!("dlyap A near 1", Safe, || dlyap(&m1(1.0 - 1e-16), &m1(1.0)).map(|m| mvals(&m)));
+    case!("care R=1e-300", Safe, || care(
+        &m1(1.0),
+        &m1(1.0),
+        &m1(1.0),
+        &m1(1e-300)
+    )
+    .map(|s| mvals(&s.k).into_iter().chain(mvals(&s.x)).collect()));
+    case!("dare B=1e200", Safe, || dare(
+        &m1(0.5),
+        &m1(1e200),
+        &m1(1.0),
+        &m1(1.0)
+    )
+    .map(|s| mvals(&s.k).into_iter().chain(mvals(&s.x)).collect()));
+    case!("lyap Q=1e308", Safe, || lyap(&m1(-1e-10), &m1(1e308))
+        .map(|m| mvals(&m)));
+    case!("dlyap A near 1", Safe, || dlyap(&m1(1.0 - 1e-16), &m1(1.0))
+        .map(|m| mvals(&m)));
     case!("static gain hinf (no states)", Finite, || StateSpace::new(
         e(),
         DMatrix::zeros(0, 1),
@@ -419,8 +468,11 @@ fn cases() -> Vec<Case> {
     .hankel_singular_values());
 
     // ---- dimension mismatches ----
-    case!("lyap A 2x2 Q 3x3", Err("DimensionMismatch"), || lyap(&eye(2), &eye(3))
-        .map(|m| mvals(&m)));
+    case!("lyap A 2x2 Q 3x3", Err("DimensionMismatch"), || lyap(
+        &eye(2),
+        &eye(3)
+    )
+    .map(|m| mvals(&m)));
     case!("lyap A 2x3", Err("DimensionMismatch"), || lyap(
         &DMatrix::zeros(2, 3),
         &eye(2)
@@ -458,10 +510,18 @@ fn cases() -> Vec<Case> {
         &m1(1.0)
     )
     .map(|s| mvals(&s.x)));
-    case!("lqr Q size", Err("DimensionMismatch"), || lqr(&plant()?, &eye(3), &m1(1.0))
-        .map(|s| mvals(&s.k)));
-    case!("lqr R size", Err("DimensionMismatch"), || lqr(&plant()?, &eye(2), &eye(2))
-        .map(|s| mvals(&s.k)));
+    case!("lqr Q size", Err("DimensionMismatch"), || lqr(
+        &plant()?,
+        &eye(3),
+        &m1(1.0)
+    )
+    .map(|s| mvals(&s.k)));
+    case!("lqr R size", Err("DimensionMismatch"), || lqr(
+        &plant()?,
+        &eye(2),
+        &eye(2)
+    )
+    .map(|s| mvals(&s.k)));
     case!("lqr on discrete", Err("WrongTimeDomain"), || lqr(
         &dplant()?,
         &eye(2),
@@ -474,14 +534,16 @@ fn cases() -> Vec<Case> {
         &m1(1.0)
     )
     .map(|s| mvals(&s.k)));
-    case!("lqe Qn size", Err("DimensionMismatch"), || lqe(&plant()?, &eye(3), &m1(1.0))
-        .map(|s| mvals(&s.l)));
-    case!("lqg_regulator K size", Err("DimensionMismatch"), || lqg_regulator(
+    case!("lqe Qn size", Err("DimensionMismatch"), || lqe(
         &plant()?,
-        &dmatrix![1.0, 1.0, 1.0],
-        &dmatrix![1.0; 1.0]
+        &eye(3),
+        &m1(1.0)
     )
-    .map(|g| mvals(g.a())));
+    .map(|s| mvals(&s.l)));
+    case!("lqg_regulator K size", Err("DimensionMismatch"), || {
+        lqg_regulator(&plant()?, &dmatrix![1.0, 1.0, 1.0], &dmatrix![1.0; 1.0])
+            .map(|g| mvals(g.a()))
+    });
     case!("place wrong pole count", Safe, || place(
         &eye(2),
         &dmatrix![0.0; 1.0],
@@ -506,11 +568,9 @@ fn cases() -> Vec<Case> {
         &[C::new(-1.0, 0.0), C::new(-2.0, 0.0)]
     )
     .map(|k| mvals(&k)));
-    case!("fixed_matrix wrong shape", Err("DimensionMismatch"), || fixed_matrix::<
-        2,
-        2,
-    >(&eye(3))
-    .map(|a| a.concat()));
+    case!("fixed_matrix wrong shape", Err("DimensionMismatch"), || {
+        fixed_matrix::<2, 2>(&eye(3)).map(|a| a.concat())
+    });
     case!("tfm mul mismatch", Err("DimensionMismatch"), || {
         let g = TransferFunctionMatrix::identity(2, None)?;
         let h = TransferFunctionMatrix::identity(3, None)?;
@@ -519,26 +579,30 @@ fn cases() -> Vec<Case> {
     case!("balanced_truncation order > n", Safe, || plant()?
         .balanced_truncation(5, Truncation::Truncate)
         .map(|t| mvals(t.model.a())));
-    case!("balanced_truncation unstable", Safe, || ss2([0.0, 1.0, 2.0, 3.0])?
-        .balanced_truncation(1, Truncation::Truncate)
-        .map(|t| mvals(t.model.a())));
+    case!("balanced_truncation unstable", Safe, || ss2([
+        0.0, 1.0, 2.0, 3.0
+    ])?
+    .balanced_truncation(1, Truncation::Truncate)
+    .map(|t| mvals(t.model.a())));
     case!("h2_norm unstable", Safe, || ss2([0.0, 1.0, 2.0, 3.0])?
         .h2_norm()
         .map(|h| vec![h]));
-    case!("hinf_norm pole on axis", Safe, || ss2([0.0, 1.0, -1.0, 0.0])?
-        .hinf_norm()
-        .map(|h| vec![h.norm]));
+    case!("hinf_norm pole on axis", Safe, || ss2([
+        0.0, 1.0, -1.0, 0.0
+    ])?
+    .hinf_norm()
+    .map(|h| vec![h.norm]));
     case!("minimal_realization tol nan", Safe, || plant()?
         .minimal_realization(f64::NAN)
         .map(|s| mvals(s.a())));
     case!("minimal_realization tol -1", Safe, || plant()?
         .minimal_realization(-1.0)
         .map(|s| mvals(s.a())));
-    case!("tfm minreal tol nan", Safe, || TransferFunctionMatrix::from_state_space(
-        &plant()?
-    )?
-    .minreal(f64::NAN)
-    .map(|g| vec![g.outputs() as f64]));
+    case!("tfm minreal tol nan", Safe, || {
+        TransferFunctionMatrix::from_state_space(&plant()?)?
+            .minreal(f64::NAN)
+            .map(|g| vec![g.outputs() as f64])
+    });
     case!("place_with tolerance nan", Safe, || place_with(
         &m2([0.0, 1.0, 0.0, 0.0]),
         &dmatrix![0.0; 1.0],
@@ -586,61 +650,85 @@ fn cases() -> Vec<Case> {
     )
     .map(|s| mvals(&s.x)));
     for (n, x) in [("nan", f64::NAN), ("inf", f64::INFINITY)] {
-        case!(format!("care cross term {n}"), Err("NonFinite"), move || care_with(
+        case!(
+            format!("care cross term {n}"),
+            Err("NonFinite"),
+            move || care_with(
+                &m1(1.0),
+                &m1(1.0),
+                &m1(1.0),
+                &m1(1.0),
+                &RiccatiOptions {
+                    cross_term: Some(m1(x)),
+                    ..Default::default()
+                }
+            )
+            .map(|s| mvals(&s.x))
+        );
+        case!(
+            format!("lqe noise_input {n}"),
+            Err("NonFinite"),
+            move || lqe_with(
+                &plant()?,
+                &m1(1.0),
+                &m1(1.0),
+                &LqeOptions {
+                    noise_input: Some(dmatrix![0.0; x]),
+                    ..Default::default()
+                }
+            )
+            .map(|s| mvals(&s.l))
+        );
+        case!(
+            format!("lqe cross_covariance {n}"),
+            Err("NonFinite"),
+            move || lqe_with(
+                &plant()?,
+                &eye(2),
+                &m1(1.0),
+                &LqeOptions {
+                    cross_covariance: Some(dmatrix![x; 0.0]),
+                    ..Default::default()
+                }
+            )
+            .map(|s| mvals(&s.l))
+        );
+    }
+    case!(
+        "care cross term wrong size",
+        Err("DimensionMismatch"),
+        || care_with(
             &m1(1.0),
             &m1(1.0),
             &m1(1.0),
             &m1(1.0),
             &RiccatiOptions {
-                cross_term: Some(m1(x)),
+                cross_term: Some(eye(2)),
                 ..Default::default()
             }
         )
-        .map(|s| mvals(&s.x)));
-        case!(format!("lqe noise_input {n}"), Err("NonFinite"), move || lqe_with(
+        .map(|s| mvals(&s.x))
+    );
+    case!(
+        "lqe noise_input wrong rows",
+        Err("DimensionMismatch"),
+        || lqe_with(
             &plant()?,
             &m1(1.0),
             &m1(1.0),
             &LqeOptions {
-                noise_input: Some(dmatrix![0.0; x]),
+                noise_input: Some(dmatrix![1.0; 1.0; 1.0]),
                 ..Default::default()
             }
         )
-        .map(|s| mvals(&s.l)));
-        case!(format!("lqe cross_covariance {n}"), Err("NonFinite"), move || lqe_with(
-            &plant()?,
-            &eye(2),
-            &m1(1.0),
-            &LqeOptions {
-                cross_covariance: Some(dmatrix![x; 0.0]),
-                ..Default::default()
-            }
-        )
-        .map(|s| mvals(&s.l)));
-    }
-    case!("care cross term wrong size", Err("DimensionMismatch"), || care_with(
-        &m1(1.0),
-        &m1(1.0),
-        &m1(1.0),
-        &m1(1.0),
-        &RiccatiOptions {
-            cross_term: Some(eye(2)),
-            ..Default::default()
-        }
-    )
-    .map(|s| mvals(&s.x)));
-    case!("lqe noise_input wrong rows", Err("DimensionMismatch"), || lqe_with(
+        .map(|s| mvals(&s.l))
+    );
+    case!("lqi R wrong", Err("DimensionMismatch"), || lqi(
         &plant()?,
-        &m1(1.0),
-        &m1(1.0),
-        &LqeOptions {
-            noise_input: Some(dmatrix![1.0; 1.0; 1.0]),
-            ..Default::default()
-        }
+        &eye(3),
+        &eye(2)
     )
-    .map(|s| mvals(&s.l)));
-    case!("lqi R wrong", Err("DimensionMismatch"), || lqi(&plant()?, &eye(3), &eye(2))
-        .map(|s| mvals(&s.k)));
+    .map(|s| mvals(&s.k)));
     case!("lqg_regulator L nan", Err("NonFinite"), || lqg_regulator(
         &plant()?,
         &dmatrix![1.0, 1.0],
@@ -730,15 +818,24 @@ fn cases() -> Vec<Case> {
         .map(|z| cvals(&z)));
     case!("hsv above MAX_ORDER", Err("TooLarge"), || huge_ss()?
         .hankel_singular_values());
-    case!("balanced_truncation above MAX_ORDER", Err("TooLarge"), || huge_ss()?
-        .balanced_truncation(1, Truncation::Truncate)
-        .map(|t| mvals(t.model.a())));
-    case!("minimal_realization above MAX_ORDER", Err("TooLarge"), || huge_ss()?
-        .minimal_realization(1e-9)
-        .map(|s| vec![s.states() as f64]));
-    case!("ctrb gramian above MAX_ORDER", Err("TooLarge"), || huge_ss()?
-        .controllability_gramian()
-        .map(|m| vec![m[(0, 0)]]));
+    case!(
+        "balanced_truncation above MAX_ORDER",
+        Err("TooLarge"),
+        || huge_ss()?
+            .balanced_truncation(1, Truncation::Truncate)
+            .map(|t| mvals(t.model.a()))
+    );
+    case!(
+        "minimal_realization above MAX_ORDER",
+        Err("TooLarge"),
+        || huge_ss()?
+            .minimal_realization(1e-9)
+            .map(|s| vec![s.states() as f64])
+    );
+    case!("ctrb gramian above MAX_ORDER", Err("TooLarge"), || huge_ss(
+    )?
+    .controllability_gramian()
+    .map(|m| vec![m[(0, 0)]]));
     case!("lqr above MAX_ORDER", Err("TooLarge"), || lqr(
         &huge_ss()?,
         &eye(MAX_ORDER + 1),
@@ -754,12 +851,9 @@ fn cases() -> Vec<Case> {
     case!("tfm from_state_space above MAX_ORDER", Safe, || {
         TransferFunctionMatrix::from_state_space(&huge_ss()?).map(|g| vec![g.outputs() as f64])
     });
-    case!("tfm zeros huge", Err("TooLarge"), || TransferFunctionMatrix::zeros(
-        1 << 16,
-        1 << 16,
-        None
-    )
-    .map(|g| vec![g.outputs() as f64]));
+    case!("tfm zeros huge", Err("TooLarge"), || {
+        TransferFunctionMatrix::zeros(1 << 16, 1 << 16, None).map(|g| vec![g.outputs() as f64])
+    });
     case!("tfm identity usize::MAX", Err("TooLarge"), || {
         TransferFunctionMatrix::identity(usize::MAX, None).map(|g| vec![g.outputs() as f64])
     });

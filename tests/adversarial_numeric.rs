@@ -684,7 +684,9 @@ fn cases() -> Vec<Case> {
             move || {
                 let p = poly(&[1.0, 1.0])?.try_pow(n)?;
                 // the answer is `false` ("not shown Hurwitz"), never a sign-noise verdict
-                Ok(vec![f64::from(u8::from(kendali::stability::is_hurwitz(p.coeffs())))])
+                Ok(vec![f64::from(u8::from(kendali::stability::is_hurwitz(
+                    p.coeffs(),
+                )))])
             }
         );
     }
@@ -701,9 +703,11 @@ fn cases() -> Vec<Case> {
     ])?
     .try_derivative()
     .map(|p| p.coeffs().to_vec()));
-    case!("try_derivative 1e300 s^2", Finite, || poly(&[1e300, 0.0, 0.0])?
-        .try_derivative()
-        .map(|p| p.coeffs().to_vec()));
+    case!("try_derivative 1e300 s^2", Finite, || poly(&[
+        1e300, 0.0, 0.0
+    ])?
+    .try_derivative()
+    .map(|p| p.coeffs().to_vec()));
     case!("routh (s+1)^10 stable", Finite, || {
         let d = RouthTable::new(&poly(&[1.0, 1.0])?.try_pow(10)?)?.root_distribution();
         Ok(vec![if d.rhp == 0 && d.lhp == 10 {

@@ -625,7 +625,10 @@ fn simulate_cases(c: &mut Corpus) {
                 let (sp, di) = if in_setpoint {
                     (Signal::function(bad), Signal::Zero)
                 } else {
-                    (Signal::step(0.0, 1.0), Signal::function(move |t| bad(t) - 1.0))
+                    (
+                        Signal::step(0.0, 1.0),
+                        Signal::function(move |t| bad(t) - 1.0),
+                    )
                 };
                 let o = SimulationOptions {
                     duration: 1.0,

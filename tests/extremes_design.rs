@@ -6,8 +6,8 @@
 
 use kendali::design::{acker, lqe, lqg, lqr, place};
 use kendali::matrix_equations::{care, dare, dlyap, lyap, sylvester};
-use kendali::state_space::Truncation;
 use kendali::stability::try_is_hurwitz;
+use kendali::state_space::Truncation;
 use kendali::{Polynomial, StateSpace, TransferFunctionMatrix};
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C;
@@ -57,11 +57,9 @@ proptest! {
     #[test]
     fn lyapunov_and_sylvester(a in square(extreme()), k in extreme(), b in square(finite_extreme())) {
         let q = spd_like(&a, k);
-        for r in [lyap(&a, &q), dlyap(&a, &q)] {
-            if let Ok(x) = r {
-                prop_assert!(m_finite(&x));
-                prop_assert!(m_finite(&a) && k.is_finite());
-            }
+        for x in [lyap(&a, &q), dlyap(&a, &q)].into_iter().flatten() {
+            prop_assert!(m_finite(&x));
+            prop_assert!(m_finite(&a) && k.is_finite());
         }
         let c = DMatrix::from_element(a.nrows(), b.nrows(), k);
         if let Ok(x) = sylvester(&a, &b, &c) {

@@ -839,7 +839,15 @@ pub fn try_is_hurwitz(coeffs: &[f64]) -> crate::Result<bool> {
     if n <= STACK_DEGREE {
         let mut buf = [[0.0f64; STACK_DEGREE / 2 + 2]; 4];
         let [a, b, da, db] = &mut buf;
-        hurwitz_rows(c, [&mut a[..w + 1], &mut b[..w + 1], &mut da[..w + 1], &mut db[..w + 1]])
+        hurwitz_rows(
+            c,
+            [
+                &mut a[..w + 1],
+                &mut b[..w + 1],
+                &mut da[..w + 1],
+                &mut db[..w + 1],
+            ],
+        )
     } else {
         let mut a = vec![0.0; w + 1];
         let mut b = vec![0.0; w + 1];
