@@ -387,14 +387,25 @@ fn cases() -> Vec<Case> {
     )?
     .h2_norm()
     .map(|h| vec![h]));
-    case!("C=1e200 h2", Err("Overflow"), || StateSpace::new(
+    case!("C=1e200 h2", Finite, || StateSpace::new(
         m1(-1.0),
         m1(1.0),
         m1(1e200),
         m1(0.0)
     )?
     .h2_norm()
-    .map(|h| vec![h]));
+    .map(
+        |h| vec![if (h / (1e200 / 2f64.sqrt()) - 1.0).abs() < 1e-12 {
+            0.0
+        } else {
+            f64::NAN
+        }]
+    ));
+    case!("C=1e300 B=1e10 h2 overflows", Err("Overflow"), || {
+        StateSpace::new(m1(-1.0), m1(1e10), m1(1e300), m1(0.0))?
+            .h2_norm()
+            .map(|h| vec![h])
+    });
     case!("C=1e200 hinf", Safe, || StateSpace::new(
         m1(-1.0),
         m1(1.0),

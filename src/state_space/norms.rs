@@ -179,14 +179,26 @@ impl StateSpace {
             });
         }
         let wc = self.controllability_gramian()?;
-        let mut t = (&self.c * wc * self.c.transpose()).trace();
-        if self.is_discrete() {
-            t += self.d.norm_squared();
-        } else if self.d.iter().any(|&v| v != 0.0) {
+        if !self.is_discrete() && self.d.iter().any(|&v| v != 0.0) {
             return Ok(f64::INFINITY);
         }
+        // C and D scaled to unit magnitude so that the trace does not overflow for entries
+        // above 1e154 when the norm itself is representable
+        let scale = if self.is_discrete() {
+            self.c.amax().max(self.d.amax())
+        } else {
+            self.c.amax()
+        };
+        if scale == 0.0 {
+            return Ok(0.0);
+        }
+        let cs = &self.c / scale;
+        let mut t = (&cs * wc * cs.transpose()).trace();
+        if self.is_discrete() {
+            t += (&self.d / scale).norm_squared();
+        }
         // rounding can make a tiny trace negative
-        let h2 = t.max(0.0).sqrt();
+        let h2 = scale * t.max(0.0).sqrt();
         if !h2.is_finite() {
             return Err(Error::Overflow { what: "H2 norm" });
         }
