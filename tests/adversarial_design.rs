@@ -6,10 +6,7 @@
 //! with a watchdog thread that aborts the process naming the case after 20 s. All mismatches
 //! are collected and listed together.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+mod corpus;
 
 use kendali::design::{
     acker, dlqe, dlqr, fixed_matrix, lqe, lqg, lqg_regulator, lqi, lqr, place, place_with,
@@ -892,54 +889,10 @@ fn check(class: Class, out: &Outcome) -> Option<String> {
 fn adversarial_design_corpus() {
     let cases = cases();
     assert!(cases.len() >= 80, "only {} cases", cases.len());
-    let current = Arc::new(Mutex::new(String::new()));
-    let started = Arc::new(AtomicUsize::new(0));
-    {
-        let (current, started) = (Arc::clone(&current), Arc::clone(&started));
-        std::thread::spawn(move || {
-            let mut last = (usize::MAX, Instant::now());
-            loop {
-                std::thread::sleep(Duration::from_millis(200));
-                let k = started.load(Ordering::SeqCst);
-                if k != last.0 {
-                    last = (k, Instant::now());
-                } else if last.1.elapsed() > Duration::from_secs(20) {
-                    eprintln!(
-                        "HANG: case {:?} ran for more than 20 s",
-                        current.lock().unwrap()
-                    );
-                    std::process::abort();
-                }
-            }
-        });
-    }
-    let mut mismatches = Vec::new();
-    for (k, (name, f, class)) in cases.iter().enumerate() {
-        *current.lock().unwrap() = name.clone();
-        started.store(k + 1, Ordering::SeqCst);
-        let out = catch_unwind(AssertUnwindSafe(f));
-        match out {
-            Err(p) => {
-                let msg = p
-                    .downcast_ref::<String>()
-                    .cloned()
-                    .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
-                    .unwrap_or_default();
-                mismatches.push(format!("{name}: panicked: {msg}"));
-            }
-            Ok(out) => {
-                if let Some(m) = check(*class, &out) {
-                    mismatches.push(format!("{name}: {m}"));
-                }
-            }
-        }
-    }
-    started.store(usize::MAX - 1, Ordering::SeqCst);
-    assert!(
-        mismatches.is_empty(),
-        "{} of {} cases mismatched:\n{}",
-        mismatches.len(),
-        cases.len(),
-        mismatches.join("\n")
+    corpus::run(
+        "design half",
+        &cases,
+        |(name, _, _)| name.clone(),
+        |(_, f, class)| check(*class, &f()),
     );
 }

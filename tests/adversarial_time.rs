@@ -5,12 +5,10 @@
 //! produced (which must all be finite) or the error it gave; the class is `Finite`, `Within`
 //! a range (controllers: every output inside the limits), or `Err` naming the error variant.
 //! All cases run, each under `catch_unwind` (a panic is a mismatch with its message) and a
-//! watchdog (a case running over `WATCHDOG` aborts the process naming it, so a hang is a named
+//! watchdog (a case running over `corpus::WATCHDOG` aborts the process naming it, so a hang is a named
 //! failure, not a CI timeout); the test fails listing every mismatch.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::Mutex;
-use std::time::{Duration, Instant};
+mod corpus;
 
 use kendali::control::{
     AntiWindup, Controller, DerivativeFilter, DiscreteStateSpace, KalmanFilter, NoiseCovariances,
@@ -37,8 +35,6 @@ use kendali::tuning::{
 };
 use kendali::{Error, IntegralCriteria, StateSpace, StepInfo, StepInfoOptions, TransferFunction};
 use nalgebra::{dmatrix, DMatrix};
-
-const WATCHDOG: Duration = Duration::from_secs(20);
 
 type Outcome = Result<Vec<f64>, Error>;
 
@@ -77,8 +73,6 @@ fn variant(e: &Error) -> String {
     d.split([' ', '{', '(']).next().unwrap_or("").to_string()
 }
 
-static CURRENT: Mutex<Option<(String, Instant)>> = Mutex::new(None);
-
 fn judge(class: Class, out: &Outcome) -> Option<String> {
     match (class, out) {
         (Finite, Ok(v)) if v.iter().all(|x| x.is_finite()) => None,
@@ -113,45 +107,14 @@ fn adversarial_corpus_time_half() {
     more_cases(&mut c);
     let cases = c.0;
     assert!(cases.len() >= 160, "only {} cases", cases.len());
-    eprintln!("adversarial corpus (time half): {} cases", cases.len());
 
-    std::thread::spawn(|| loop {
-        std::thread::sleep(Duration::from_millis(250));
-        if let Some((name, start)) = CURRENT.lock().unwrap().as_ref() {
-            if start.elapsed() > WATCHDOG {
-                eprintln!("HANG: case `{name}` ran over {WATCHDOG:?}");
-                std::process::abort();
-            }
-        }
-    });
-    let hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
-    let mut mismatches = Vec::new();
-    for case in &cases {
-        *CURRENT.lock().unwrap() = Some((case.name.clone(), Instant::now()));
-        let got = catch_unwind(AssertUnwindSafe(|| (case.run)()));
-        let problem = match got {
-            Ok(out) => judge(case.class, &out),
-            Err(p) => Some(format!(
-                "PANIC: {}",
-                p.downcast_ref::<String>()
-                    .cloned()
-                    .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
-                    .unwrap_or_default()
-            )),
-        };
-        if let Some(p) = problem {
-            mismatches.push(format!("{}: expected {:?}, got {p}", case.name, case.class));
-        }
-    }
-    *CURRENT.lock().unwrap() = None;
-    std::panic::set_hook(hook);
-    assert!(
-        mismatches.is_empty(),
-        "{} of {} cases mismatched:\n{}",
-        mismatches.len(),
-        cases.len(),
-        mismatches.join("\n")
+    corpus::run(
+        "time half",
+        &cases,
+        |case| case.name.clone(),
+        |case| {
+            judge(case.class, &(case.run)()).map(|p| format!("expected {:?}, got {p}", case.class))
+        },
     );
 }
 
