@@ -161,6 +161,13 @@ pub(crate) fn first_crossing(t: &[f64], r: &[f64], level: f64) -> Option<f64> {
     } else {
         1.0
     };
+    // A sample whose normalised value overflowed (r0 = −∞ for a dip of 1e300 against a
+    // step of 1e-300) makes the fraction NaN: the crossing is then at the later sample.
+    let f = if f.is_finite() {
+        f.clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
     Some(t[k - 1] + f * (t[k] - t[k - 1]))
 }
 
@@ -246,6 +253,11 @@ impl StepInfo {
                 let (e0, e1) = (err[k], err[k + 1]);
                 let f = if e0 != e1 {
                     (e0 - band) / (e0 - e1)
+                } else {
+                    1.0
+                };
+                let f = if f.is_finite() {
+                    f.clamp(0.0, 1.0)
                 } else {
                     1.0
                 };
