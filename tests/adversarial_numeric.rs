@@ -13,42 +13,7 @@ use kendali::{Discretization, Error, Polynomial, StateSpace, TransferFunction};
 use nalgebra::{dmatrix, DMatrix};
 use num_complex::Complex64 as C;
 
-/// What a case must produce.
-#[derive(Clone, Copy, Debug)]
-enum Class {
-    /// `Ok` with every promised value finite.
-    Finite,
-    /// `Err` of the named variant.
-    Err(&'static str),
-    /// `Ok` with finite values, or any typed error (never a panic, hang, or NaN/∞).
-    Safe,
-}
-
-type Outcome = Result<Vec<f64>, Error>;
-type Case = (String, Box<dyn Fn() -> Outcome + Send>, Class);
-
-fn variant(e: &Error) -> &'static str {
-    match e {
-        Error::EmptyInput { .. } => "EmptyInput",
-        Error::NonFinite { .. } => "NonFinite",
-        Error::ZeroPolynomial { .. } => "ZeroPolynomial",
-        Error::DimensionMismatch { .. } => "DimensionMismatch",
-        Error::IndexOutOfRange { .. } => "IndexOutOfRange",
-        Error::Improper { .. } => "Improper",
-        Error::SampleTimeMismatch { .. } => "SampleTimeMismatch",
-        Error::WrongTimeDomain { .. } => "WrongTimeDomain",
-        Error::InvalidParameter { .. } => "InvalidParameter",
-        Error::NoSteadyState { .. } => "NoSteadyState",
-        Error::Singular { .. } => "Singular",
-        Error::NotConverged { .. } => "NotConverged",
-        Error::MethodNotApplicable { .. } => "MethodNotApplicable",
-        Error::NotStable { .. } => "NotStable",
-        Error::TooLarge { .. } => "TooLarge",
-        Error::Overflow { .. } => "Overflow",
-        Error::LostAccuracy { .. } => "LostAccuracy",
-        _ => "other",
-    }
-}
+use corpus::classes::{check, Case, Class};
 
 fn poly(c: &[f64]) -> Result<Polynomial, Error> {
     Polynomial::new(c)
@@ -889,23 +854,6 @@ fn cases() -> Vec<Case> {
         kendali::response::default_time_grid(&ss1(-1e300, 1.0)?)
     });
     v
-}
-
-fn check(class: Class, out: &Outcome) -> Option<String> {
-    match (class, out) {
-        (Class::Finite | Class::Safe, Ok(vals)) => {
-            if vals.iter().all(|v| v.is_finite()) {
-                None
-            } else {
-                Some(format!("non-finite value in Ok: {vals:?}"))
-            }
-        }
-        (Class::Safe, Err(_)) => None,
-        (Class::Finite, Err(e)) => Some(format!("expected Ok(finite), got Err({e})")),
-        (Class::Err(want), Ok(vals)) => Some(format!("expected Err({want}), got Ok({vals:?})")),
-        (Class::Err(want), Err(e)) => (variant(e) != want)
-            .then(|| format!("expected Err({want}), got Err({}: {e})", variant(e))),
-    }
 }
 
 #[test]

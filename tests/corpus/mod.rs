@@ -3,6 +3,10 @@
 //! the process naming a case that runs over 20 s (a hang is a named failure, not a CI
 //! timeout), and every mismatch is collected and listed together.
 
+/// Outcome classes of the numeric and design corpora (the time corpus has its own).
+#[allow(dead_code)]
+pub mod classes;
+
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
