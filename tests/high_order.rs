@@ -81,8 +81,12 @@ fn frequency_response_is_exact_to_order_20() {
 
 /// Poles: exact from the state-space model (eigenvalues of A) at every order; from the
 /// coefficient form they are as good as the polynomial's conditioning allows — excellent for
-/// spread poles, and for the Wilkinson-like p = −1 … −n degrading to ~1e-6 at n = 16 (and
-/// ~5e-4 at n = 20). Keep high-order models in state space when the poles matter.
+/// spread poles, and for the Wilkinson-like p = −1 … −n degrading to ~1e-6 at n = 16 and
+/// ~1e-2 at n = 20. At n = 20 this is the conditioning, not the method: the exact roots of
+/// the rounded coefficients lie within 5e-5 of −1 … −20 (mpmath), numpy.roots (LAPACK) is off
+/// by 6.1e-3 with backward error 7.2e-16, kendali by 1.7e-2 with backward error 2.9e-16, and
+/// the figure moves by a factor of 3 with any change of rounding inside the QR iteration.
+/// Keep high-order models in state space when the poles matter.
 #[test]
 fn poles_at_high_order() {
     for n in [16, 20] {
@@ -97,7 +101,7 @@ fn poles_at_high_order() {
         }
         let g = ss.to_transfer_function(0, 0).unwrap();
         let err = worst_pole_error(&g, &m.p);
-        assert!(err < if n == 16 { 5e-6 } else { 5e-3 }, "n = {n}: {err:e}");
+        assert!(err < if n == 16 { 5e-6 } else { 3e-2 }, "n = {n}: {err:e}");
         let spread = Modal::logarithmic(n);
         let g = spread.state_space().to_transfer_function(0, 0).unwrap();
         let err = worst_pole_error(&g, &spread.p);

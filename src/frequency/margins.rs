@@ -427,20 +427,109 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
         .try_derivative()?
         .try_mul(&a)?
         .try_sub(&c.try_mul(&a.try_derivative()?)?)?;
-    // d/dx ln|1 + L(jx)|² = 2·Re(j·M'/M − j·D'/D) with M = N + D.
     let m = f.num.try_add(&f.den)?;
-    let slope = |x: f64| {
-        let s = Complex64::new(0.0, x);
-        let (mv, md) = eval_with_derivative(&m, s);
-        let (dv, dd) = eval_with_derivative(&f.den, s);
-        (dd / dv).im - (md / mv).im
-    };
+    let slope = |x: f64| sensitivity_slope(f, &m, x);
     let mut w: Vec<f64> = roots_in_square(&compress_odd(&t))?
         .into_iter()
         .map(|x| refine(&slope, x))
         .collect();
     dedup(&mut w);
     Ok(w)
+}
+
+/// The sign-carrying slope d/dx ln|1 + L(jx)|² / 2 = Re(j·M'/M − j·D'/D) at frame frequency
+/// x, with M = N + D (`m`).
+fn sensitivity_slope(f: &Frame, m: &Polynomial, x: f64) -> f64 {
+    let s = Complex64::new(0.0, x);
+    let (mv, md) = eval_with_derivative(m, s);
+    let (dv, dd) = eval_with_derivative(&f.den, s);
+    (dd / dv).im - (md / mv).im
+}
+
+/// Relative depth under the best value found at which [`stability_margin_level_set`] takes
+/// its next level set: a lower minimum is missed only if it is within this of the one found.
+const LEVEL_MARGIN: f64 = 1e-13;
+
+/// The smallest |1 + L| over the frame frequencies x > 0 when it is attained at an interior
+/// point (a local minimum), by level sets (the SISO form of the Boyd–Balakrishnan /
+/// Bruinsma–Steinbuch iteration for ‖S‖∞, *Systems & Control Letters* 14 (1990) 287–293):
+/// with γ just under the best value found, the real roots of |N + D|² − γ²·|D|² (a polynomial
+/// in x², half the degree of the critical-point condition) bound every interval where
+/// |1 + L| < γ; the critical point inside each is solved on the well-conditioned slope and
+/// lowers γ, until no interval is left. `None` when the infimum is approached at x → 0 or
+/// x → ∞ (or the iteration does not settle in 32 rounds): the caller classifies the critical
+/// points instead. The roots only propose intervals; every value kept is |N + D|/|D|
+/// evaluated directly.
+fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<f64>> {
+    let m = f.num.try_add(&f.den)?;
+    // |D|² and |N + D|² as polynomials in x²
+    let a = compress_even(&jw_abs2(&f.den)?);
+    let b = compress_even(&jw_abs2(&m)?);
+    check_polynomial(&a)?;
+    check_polynomial(&b)?;
+    let slope = |x: f64| sensitivity_slope(f, &m, x);
+    let at_zero = distance(f, 0.0);
+    let at_infinity = high_frequency_distance(f);
+    let mut best = f64::INFINITY;
+    for &x in seeds.iter().chain(&[1.0]) {
+        if x > 0.0 && x.is_finite() {
+            best = best.min(distance(f, x));
+        }
+    }
+    if !best.is_finite() {
+        return Ok(None);
+    }
+    for _ in 0..32 {
+        let gamma = best * (1.0 - LEVEL_MARGIN);
+        // NaN (0/0 at x = 0) is not ≥ γ either: classified the long way
+        if !(at_zero >= gamma && at_infinity >= gamma) {
+            return Ok(None);
+        }
+        let e = b.try_sub(&a.try_scale(gamma * gamma)?)?;
+        if e.is_zero() || e.degree() == 0 {
+            return Ok(None);
+        }
+        check_polynomial(&e)?;
+        let mut roots: Vec<f64> = real_roots(&e)?
+            .into_iter()
+            .filter(|&x| x > 0.0)
+            .map(f64::sqrt)
+            .collect();
+        roots.sort_by(f64::total_cmp);
+        let mut improved = false;
+        for w in roots.windows(2) {
+            let (lo, hi) = (w[0], w[1]);
+            let mid = 0.5 * (lo + hi);
+            let mut v = distance(f, mid);
+            if !(v < gamma) {
+                continue;
+            }
+            if slope(lo) < 0.0 && slope(hi) > 0.0 {
+                v = v.min(distance(f, solve_bracket(&slope, lo, hi, mid)));
+            }
+            if v < best {
+                best = v;
+                improved = true;
+            }
+        }
+        if !improved {
+            // an interior minimum indistinguishable from an end value is left to the
+            // classification, which drops critical points within 1e-12 of the limit
+            let clear = |end: f64| !(best >= end * (1.0 - 1e-9));
+            return Ok((clear(at_zero) && clear(at_infinity)).then_some(best));
+        }
+    }
+    Ok(None)
+}
+
+/// lim |1 + L(jx)| as x → ∞ (for a discrete loop, at the Nyquist frequency).
+fn high_frequency_distance(f: &Frame) -> f64 {
+    let (n, d) = (&f.num, &f.den);
+    match n.degree().cmp(&d.degree()) {
+        core::cmp::Ordering::Less => 1.0,
+        core::cmp::Ordering::Equal => (1.0 + n.leading() / d.leading()).abs(),
+        core::cmp::Ordering::Greater => f64::INFINITY,
+    }
 }
 
 /// |1 + L| at frame frequency x, finite at poles of L (computed as |N + D|/|D|).
@@ -455,12 +544,7 @@ fn distance(f: &Frame, x: f64) -> f64 {
 fn sensitivity_minima(f: &Frame) -> Result<Vec<(f64, f64)>> {
     // |1 + L| is monotone between consecutive critical points, so each one is classified by
     // the midpoints to its neighbours (0, and twice the last one or the Nyquist end).
-    let (n, d) = (&f.num, &f.den);
-    let d_inf = match n.degree().cmp(&d.degree()) {
-        core::cmp::Ordering::Less => 1.0,
-        core::cmp::Ordering::Equal => (1.0 + n.leading() / d.leading()).abs(),
-        core::cmp::Ordering::Greater => f64::INFINITY,
-    };
+    let d_inf = high_frequency_distance(f);
     // A critical point within 1e-12 of the high-frequency limit is indistinguishable from it
     // in double precision: rounding of the condition polynomial fakes such extrema far out
     // where |1 + L| is flat, so they are dropped before classifying the others.
@@ -521,8 +605,24 @@ pub fn all_margins<L: super::SisoLoop + ?Sized>(l: &L) -> Result<AllMargins> {
 
 fn rational_all_margins(l: &TransferFunction) -> Result<AllMargins> {
     let f = Frame::of(l);
+    let (mut a, _) = rational_crossings(&f)?;
+    a.sensitivity_peaks = sensitivity_minima(&f)?
+        .into_iter()
+        .map(|(w, d)| SensitivityPeak {
+            frequency: w,
+            distance: d,
+        })
+        .collect();
+    Ok(a)
+}
+
+/// The real-axis crossings, gain margins and phase margins of a rational loop (no
+/// sensitivity peaks), with the frame frequencies at which |1 + L| was evaluated on the way
+/// (the seeds of [`stability_margin_level_set`]).
+fn rational_crossings(f: &Frame) -> Result<(AllMargins, Vec<f64>)> {
     let mut real_axis = Vec::new();
-    for x in phase_crossings(&f)? {
+    let mut seeds = Vec::new();
+    for x in phase_crossings(f)? {
         if f.den.eval_complex(Complex64::new(0.0, x)).norm() == 0.0 {
             continue; // a pole on the axis: L is not real there, it passes through ∞
         }
@@ -532,6 +632,7 @@ fn rational_all_margins(l: &TransferFunction) -> Result<AllMargins> {
                 frequency: f.omega(x),
                 value: v.re,
             });
+            seeds.push(x);
         }
     }
     if let Some((wn, v)) = f.nyquist() {
@@ -547,23 +648,36 @@ fn rational_all_margins(l: &TransferFunction) -> Result<AllMargins> {
         }
     }
     let gm = gain_margins_of(&real_axis);
-    let pm = gain_crossings(&f)?
-        .into_iter()
-        .map(|x| phase_crossing(f.omega(x), f.eval(x)))
+    let crossings = gain_crossings(f)?;
+    let pm = crossings
+        .iter()
+        .map(|&x| phase_crossing(f.omega(x), f.eval(x)))
         .collect();
-    let sp = sensitivity_minima(&f)?
-        .into_iter()
-        .map(|(w, d)| SensitivityPeak {
-            frequency: w,
-            distance: d,
-        })
-        .collect();
-    Ok(AllMargins {
-        gain_margins: gm,
-        phase_margins: pm,
-        sensitivity_peaks: sp,
-        real_axis_crossings: real_axis,
-    })
+    seeds.extend_from_slice(&crossings);
+    Ok((
+        AllMargins {
+            gain_margins: gm,
+            phase_margins: pm,
+            sensitivity_peaks: Vec::new(),
+            real_axis_crossings: real_axis,
+        },
+        seeds,
+    ))
+}
+
+/// [`margins`] of a rational loop: the crossings, and the stability margin by level sets
+/// (the full classification of critical points when the infimum is not interior).
+fn rational_margins(l: &TransferFunction) -> Result<(AllMargins, f64)> {
+    let f = Frame::of(l);
+    let (a, seeds) = rational_crossings(&f)?;
+    let sm = match stability_margin_level_set(&f, &seeds)? {
+        Some(v) => v,
+        None => sensitivity_minima(&f)?
+            .into_iter()
+            .map(|(_, d)| d)
+            .fold(f64::INFINITY, f64::min),
+    };
+    Ok((a, sm))
 }
 
 /// The critical gain, phase, delay and stability margins of the loop `l` (python-control's
@@ -582,7 +696,19 @@ fn rational_all_margins(l: &TransferFunction) -> Result<AllMargins> {
 /// # Ok::<(), kendali::Error>(())
 /// ```
 pub fn margins<L: super::SisoLoop + ?Sized>(l: &L) -> Result<Margins> {
-    let a = all_margins(l)?;
+    let (a, sm) = match l.as_loop() {
+        super::LoopRef::Rational(tf) => rational_margins(tf)?,
+        super::LoopRef::Delayed(d) if d.delay() == 0.0 => rational_margins(d.rational())?,
+        super::LoopRef::Delayed(_) => {
+            let a = all_margins(l)?;
+            let sm = a
+                .sensitivity_peaks
+                .iter()
+                .map(|p| p.distance)
+                .fold(f64::INFINITY, f64::min);
+            (a, sm)
+        }
+    };
     let g = a
         .gain_margins
         .iter()
@@ -602,11 +728,6 @@ pub fn margins<L: super::SisoLoop + ?Sized>(l: &L) -> Result<Margins> {
         .phase_margins
         .iter()
         .map(|p| p.delay_margin)
-        .fold(f64::INFINITY, f64::min);
-    let sm = a
-        .sensitivity_peaks
-        .iter()
-        .map(|p| p.distance)
         .fold(f64::INFINITY, f64::min);
     Ok(Margins {
         gain_margin: g.map_or(f64::INFINITY, |g| g.gain_margin),

@@ -54,9 +54,14 @@ pub(crate) fn eigenvalues_of_hessenberg(mut h: DMatrix<f64>) -> Result<Vec<Compl
             let sub = h[(lo, lo - 1)].abs();
             let mut diag = h[(lo - 1, lo - 1)].abs() + h[(lo, lo)].abs();
             if diag == 0.0 {
-                diag = (lo.saturating_sub(1)..hi)
-                    .map(|i| h.row(i).iter().map(|v| v.abs()).sum::<f64>())
-                    .fold(0.0, f64::max);
+                // zero diagonal (a companion matrix before its first sweeps): the
+                // neighbouring subdiagonal entries set the scale, as in `dlahqr`
+                if lo >= 2 {
+                    diag += h[(lo - 1, lo - 2)].abs();
+                }
+                if lo + 1 < hi {
+                    diag += h[(lo + 1, lo)].abs();
+                }
             }
             if sub <= f64::EPSILON * diag || sub < f64::MIN_POSITIVE {
                 h[(lo, lo - 1)] = 0.0;
@@ -180,33 +185,41 @@ fn francis_step(h: &mut DMatrix<f64>, lo: usize, hi: usize, s1: Complex64, s2: C
         if let Some((v, beta)) = householder3(v) {
             let first = if k > lo { k - 1 } else { lo };
             if three {
-                for j in first..=hi {
-                    let c = j * n + k;
-                    let t = (v[0] * hs[c] + v[1] * hs[c + 1] + v[2] * hs[c + 2]) * beta;
-                    hs[c] -= t * v[0];
-                    hs[c + 1] -= t * v[1];
-                    hs[c + 2] -= t * v[2];
+                // rows k..k+3 of columns first..=hi (3 contiguous entries per column)
+                for col in hs[first * n..(hi + 1) * n].chunks_exact_mut(n) {
+                    let e = &mut col[k..k + 3];
+                    let t = (v[0] * e[0] + v[1] * e[1] + v[2] * e[2]) * beta;
+                    e[0] -= t * v[0];
+                    e[1] -= t * v[1];
+                    e[2] -= t * v[2];
                 }
+                // columns k..k+3 of rows lo..=min(k + 3, hi)
                 let last_row = (k + 3).min(hi);
-                let (c0, c1, c2) = (k * n, (k + 1) * n, (k + 2) * n);
-                for i in lo..=last_row {
-                    let t = (v[0] * hs[c0 + i] + v[1] * hs[c1 + i] + v[2] * hs[c2 + i]) * beta;
-                    hs[c0 + i] -= t * v[0];
-                    hs[c1 + i] -= t * v[1];
-                    hs[c2 + i] -= t * v[2];
+                let (c0, rest) = hs[k * n..(k + 3) * n].split_at_mut(n);
+                let (c1, c2) = rest.split_at_mut(n);
+                let rows = lo..last_row + 1;
+                for ((a, b), c) in c0[rows.clone()]
+                    .iter_mut()
+                    .zip(&mut c1[rows.clone()])
+                    .zip(&mut c2[rows])
+                {
+                    let t = (v[0] * *a + v[1] * *b + v[2] * *c) * beta;
+                    *a -= t * v[0];
+                    *b -= t * v[1];
+                    *c -= t * v[2];
                 }
             } else {
-                for j in first..=hi {
-                    let c = j * n + k;
-                    let t = (v[0] * hs[c] + v[1] * hs[c + 1]) * beta;
-                    hs[c] -= t * v[0];
-                    hs[c + 1] -= t * v[1];
+                for col in hs[first * n..(hi + 1) * n].chunks_exact_mut(n) {
+                    let e = &mut col[k..k + 2];
+                    let t = (v[0] * e[0] + v[1] * e[1]) * beta;
+                    e[0] -= t * v[0];
+                    e[1] -= t * v[1];
                 }
-                let (c0, c1) = (k * n, (k + 1) * n);
-                for i in lo..=hi {
-                    let t = (v[0] * hs[c0 + i] + v[1] * hs[c1 + i]) * beta;
-                    hs[c0 + i] -= t * v[0];
-                    hs[c1 + i] -= t * v[1];
+                let (c0, c1) = hs[k * n..(k + 2) * n].split_at_mut(n);
+                for (a, b) in c0[lo..hi + 1].iter_mut().zip(&mut c1[lo..hi + 1]) {
+                    let t = (v[0] * *a + v[1] * *b) * beta;
+                    *a -= t * v[0];
+                    *b -= t * v[1];
                 }
             }
             // the reflector zeroed the bulge below the subdiagonal of column k − 1
@@ -225,7 +238,17 @@ fn francis_step(h: &mut DMatrix<f64>, lo: usize, hi: usize, s1: Complex64, s2: C
 
 /// A Householder vector `v` and `β = 2/(vᵀv)` with `(I − β·v·vᵀ)·x = ∓‖x‖·e₁`; `None` if `x = 0`.
 fn householder3(x: [f64; 3]) -> Option<([f64; 3], f64)> {
-    let norm = x[0].hypot(x[1]).hypot(x[2]);
+    // ‖x‖ directly when no square can overflow or underflow (the bulge entries of a scaled,
+    // balanced matrix), else scaled by the largest entry as LAPACK's `dlapy3` does
+    let big = x[0].abs().max(x[1].abs()).max(x[2].abs());
+    let norm = if big > 1e-150 && big < 1e150 {
+        (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
+    } else if big == 0.0 || !big.is_finite() {
+        big
+    } else {
+        let y = [x[0] / big, x[1] / big, x[2] / big];
+        big * (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt()
+    };
     if norm == 0.0 {
         return None;
     }

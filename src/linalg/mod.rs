@@ -21,23 +21,102 @@ use num_complex::Complex64;
 
 use crate::{Error, Result};
 
-/// Eigenvalues of an upper Hessenberg matrix (a companion matrix), balanced first; falls back
-/// to [`eigenvalues`] if the iteration does not converge.
-pub(crate) fn hessenberg_matrix_eigenvalues(m: DMatrix<f64>) -> Result<Vec<Complex64>> {
-    let mut b = m;
-    if let Some(index) = b.iter().position(|v| !v.is_finite()) {
+/// Eigenvalues of the companion matrix of the monic polynomial `monic` = [1, a₁, …, aₙ]
+/// (first row −a₁ … −aₙ, ones on the subdiagonal), balanced first; falls back to
+/// [`eigenvalues`] if the iteration does not converge.
+///
+/// Scaling and balancing work on the companion's two non-zero lines (its first row and its
+/// subdiagonal), which a diagonal similarity keeps: O(n) per balancing sweep instead of the
+/// dense O(n²), the same scalings as [`balance_scaling`] up to the order of the sums.
+pub(crate) fn companion_eigenvalues(monic: &[f64]) -> Result<Vec<Complex64>> {
+    let n = monic.len().saturating_sub(1);
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    if let Some(index) = monic.iter().position(|v| !v.is_finite()) {
         return Err(Error::NonFinite {
             what: "companion matrix",
             index,
         });
     }
-    let unscale = scale_to_unit(&mut b);
-    balance(&mut b);
-    let ev = match hqr::eigenvalues_of_hessenberg(b.clone()) {
+    // row[j] = entry (0, j); sub[i] = entry (i, i − 1) for i ≥ 1 (sub[0] unused)
+    let mut row: Vec<f64> = monic[1..].iter().map(|a| -a).collect();
+    let mut sub = vec![1.0f64; n];
+    let big = row.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    let unscale = if (2f64.powi(-400)..2f64.powi(400)).contains(&big) {
+        0
+    } else {
+        let e = big.log2().round() as i32;
+        row.iter_mut().for_each(|v| *v = pow2_mul(*v, -e));
+        sub.iter_mut().for_each(|v| *v = pow2_mul(*v, -e));
+        e
+    };
+    balance_companion(&mut row, &mut sub);
+    let build = || {
+        let mut h = DMatrix::zeros(n, n);
+        for (j, &v) in row.iter().enumerate() {
+            h[(0, j)] = v;
+        }
+        for i in 1..n {
+            h[(i, i - 1)] = sub[i];
+        }
+        h
+    };
+    let ev = match hqr::eigenvalues_of_hessenberg(build()) {
         Ok(ev) => ev,
-        Err(_) => eigenvalues(&b)?,
+        Err(_) => eigenvalues(&build())?,
     };
     scale_back(ev, unscale)
+}
+
+/// [`balance_scaling`] on a companion matrix held as its first row and subdiagonal.
+fn balance_companion(row: &mut [f64], sub: &mut [f64]) {
+    let n = row.len();
+    for _ in 0..64 {
+        let mut converged = true;
+        for i in 0..n {
+            // off-diagonal column and row sums of line i
+            let c = if i > 0 { row[i].abs() } else { 0.0 }
+                + if i + 1 < n { sub[i + 1].abs() } else { 0.0 };
+            let r = if i == 0 {
+                row[1..].iter().map(|v| v.abs()).sum::<f64>()
+            } else {
+                sub[i].abs()
+            };
+            if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
+                continue;
+            }
+            let s = c + r;
+            let mut f = 1.0f64;
+            let (mut cc, mut rr) = (c, r);
+            while cc < rr / 2.0 && f < 1e150 {
+                cc *= 2.0;
+                rr /= 2.0;
+                f *= 2.0;
+            }
+            while cc >= rr * 2.0 && f > 1e-150 {
+                cc /= 2.0;
+                rr *= 2.0;
+                f /= 2.0;
+            }
+            if cc + rr < 0.95 * s {
+                converged = false;
+                // column i times f, row i over f (the diagonal entry (0, 0) is unchanged)
+                if i > 0 {
+                    row[i] *= f;
+                    sub[i] /= f;
+                } else {
+                    row[1..].iter_mut().for_each(|v| *v /= f);
+                }
+                if i + 1 < n {
+                    sub[i + 1] *= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
 }
 
 /// Power of two 2ᵉ, split in two factors so that e up to ±2000 neither overflows nor

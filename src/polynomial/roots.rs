@@ -1,10 +1,9 @@
 //! Roots by companion-matrix eigenvalues with Newton polishing.
 
-use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use super::Polynomial;
-use crate::linalg::hessenberg_matrix_eigenvalues;
+use crate::linalg::companion_eigenvalues;
 use crate::{Error, Result};
 
 impl Polynomial {
@@ -79,14 +78,7 @@ impl Polynomial {
             1 => roots.push(Complex64::new(-monic[1], 0.0)),
             2 => roots.extend_from_slice(&quadratic_roots(monic[1], monic[2])),
             _ => {
-                let mut comp = DMatrix::zeros(n, n);
-                for j in 0..n {
-                    comp[(0, j)] = -monic[j + 1];
-                }
-                for i in 1..n {
-                    comp[(i, i - 1)] = 1.0;
-                }
-                let mut r = hessenberg_matrix_eigenvalues(comp)?;
+                let mut r = companion_eigenvalues(&monic)?;
                 if polish_all {
                     let p = Polynomial::from_vec_unchecked(monic);
                     polish(&p, &mut r);
