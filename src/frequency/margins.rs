@@ -501,7 +501,7 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<f64>> {
             let (lo, hi) = (w[0], w[1]);
             let mid = 0.5 * (lo + hi);
             let mut v = distance(f, mid);
-            if !(v < gamma) {
+            if v.is_nan() || v >= gamma {
                 continue;
             }
             if slope(lo) < 0.0 && slope(hi) > 0.0 {
@@ -515,7 +515,7 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<f64>> {
         if !improved {
             // an interior minimum indistinguishable from an end value is left to the
             // classification, which drops critical points within 1e-12 of the limit
-            let clear = |end: f64| !(best >= end * (1.0 - 1e-9));
+            let clear = |end: f64| best < end * (1.0 - 1e-9);
             return Ok((clear(at_zero) && clear(at_infinity)).then_some(best));
         }
     }
