@@ -307,3 +307,107 @@ fn closed_loop_bandwidth_matches_python_control() {
     eprintln!("bandwidth: {compared} compared, max rel error {worst:.2e}");
     assert!(compared >= 40 && worst < 1e-8, "{compared} {worst}");
 }
+
+/// `margins` finds the stability margin by level sets of |1 + L| and `all_margins` by
+/// classifying every critical point (then confirming the lowest by a level set seeded with
+/// them, which on 6 of these draws found a minimum the classification had lost to rounding):
+/// on 3 000 random loops (orders 1–10, continuous and discrete, stable and unstable, relative
+/// degree 0–9, gains over four decades) the two agree to 1e-11 relative (measured 7.9e-13),
+/// and both say ∞ on the same loops (no interior minimum: |1 + L| is lowest towards ω → 0 or
+/// ∞, which the level set hands to the classification).
+#[test]
+fn level_set_stability_margin_equals_the_classified_minimum() {
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut compared, mut infinite, mut missed, mut worst) = (0, 0, 0, 0.0f64);
+    for i in 0..3000 {
+        let n = 1 + (rnd() * 10.0) as usize;
+        let m = (rnd() * (n + 1) as f64) as usize;
+        let den: Vec<f64> = (0..=n)
+            .map(|k| {
+                let sign = if rnd() < 0.1 { -1.0 } else { 1.0 };
+                if k == 0 {
+                    1.0
+                } else {
+                    sign * rnd() * 10f64.powf(rnd() * 4.0 - 1.0)
+                }
+            })
+            .collect();
+        let k = 10f64.powf(rnd() * 4.0 - 2.0);
+        let num: Vec<f64> = (0..=m.min(n))
+            .map(|_| k * (rnd() - 0.3) * 10f64.powf(rnd() * 3.0 - 1.0))
+            .collect();
+        let Ok(mut l) = TransferFunction::new(&num, &den) else {
+            continue;
+        };
+        if i % 4 == 3 {
+            // discrete: the ZOH image of the same loop
+            let Ok(d) = l.c2d(0.05 + rnd(), kendali::Discretization::Zoh) else {
+                continue;
+            };
+            l = d;
+        }
+        let (Ok(a), Ok(m)) = (all_margins(&l), margins(&l)) else {
+            continue;
+        };
+        let classified = a
+            .sensitivity_peaks
+            .iter()
+            .map(|p| p.distance)
+            .fold(f64::INFINITY, f64::min);
+        if classified.is_infinite() {
+            assert!(
+                m.stability_margin.is_infinite(),
+                "{l}: {}",
+                m.stability_margin
+            );
+            infinite += 1;
+            continue;
+        }
+        let r = (classified - m.stability_margin).abs() / classified;
+        if r > 1e-11 {
+            // allowed only where the level set found a lower value, i.e. the classification
+            // missed a minimum (rounding noise in its degree-2n condition polynomial): the
+            // level-set value must then be the minimum of a dense frequency grid (to 1e-9; for a
+            // discrete loop to 1e-4, the noise of evaluating expanded z-polynomials with poles
+            // next to z = 1, measured 1.6e-5 on one draw, which the level set's bilinear frame
+            // avoids)
+            assert!(
+                m.stability_margin < classified,
+                "{l}: classified {classified:e}, level set {:e}",
+                m.stability_margin
+            );
+            let top = l.sample_time().map_or(1e4, |ts| std::f64::consts::PI / ts);
+            let grid = kendali::frequency::logspace(-4.0, top.log10(), 200_000).unwrap();
+            let lowest = kendali::frequency::frequency_response(&l, &grid)
+                .iter()
+                .map(|v| (v + 1.0).norm())
+                .fold(f64::INFINITY, f64::min);
+            let tol = if l.sample_time().is_some() {
+                1e-4
+            } else {
+                1e-9
+            };
+            assert!(
+                lowest >= m.stability_margin * (1.0 - tol),
+                "{l}: grid {lowest:e}, level set {:e}",
+                m.stability_margin
+            );
+            missed += 1;
+            continue;
+        }
+        worst = worst.max(r);
+        compared += 1;
+    }
+    std::println!("{compared} compared (worst {worst:e}), {infinite} infinite, {missed} missed by the classification");
+    assert!(
+        compared > 1500 && infinite > 100 && missed < 20,
+        "{compared} compared, {infinite} infinite, {missed} missed"
+    );
+    assert!(worst <= 1e-11, "{worst:e}");
+}

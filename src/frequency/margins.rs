@@ -23,7 +23,7 @@ use core::f64::consts::PI;
 
 use num_complex::Complex64;
 
-use crate::polynomial::{bilinear_image, jw_abs2, jw_parts, real_roots};
+use crate::polynomial::{bilinear_image, jw_abs2, jw_parts, real_roots, real_roots_within};
 use crate::{Error, Polynomial, Result, TransferFunction};
 
 /// A phase crossover (L real and negative) and the gain margin there.
@@ -168,6 +168,14 @@ impl Frame {
         match self.ts {
             None => x,
             Some(ts) => 2.0 * x.atan() / ts,
+        }
+    }
+
+    /// The frame frequency of ω in rad/s (the inverse of [`Frame::omega`]).
+    fn frame_of(&self, w: f64) -> f64 {
+        match self.ts {
+            None => w,
+            Some(ts) => (0.5 * w * ts).tan(),
         }
     }
 
@@ -460,20 +468,34 @@ const LEVEL_MARGIN: f64 = 1e-13;
 /// x → ∞ (or the iteration does not settle in 32 rounds): the caller classifies the critical
 /// points instead. The roots only propose intervals; every value kept is |N + D|/|D|
 /// evaluated directly.
-fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<f64>> {
+fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f64)>> {
     let m = f.num.try_add(&f.den)?;
-    // |D|² and |N + D|² as polynomials in x²
-    let a = compress_even(&jw_abs2(&f.den)?);
-    let b = compress_even(&jw_abs2(&m)?);
+    // a = |D|² and c = |N + D|² − |D|² = |N|² + 2·Re(N·conj D) as polynomials in x², c
+    // formed directly: |1 + L| near 1 (a small loop gain) would leave γ²·a and |N + D|²
+    // nearly equal, and their difference rounding noise
+    let (nr, ni) = jw_parts(&f.num);
+    let (dr, di) = jw_parts(&f.den);
+    let a = compress_even(&dr.try_mul(&dr)?.try_add(&di.try_mul(&di)?)?);
+    let cross = nr
+        .try_mul(&dr)?
+        .try_add(&ni.try_mul(&di)?)?
+        .try_scale(2.0)?;
+    let c = compress_even(
+        &nr.try_mul(&nr)?
+            .try_add(&ni.try_mul(&ni)?)?
+            .try_add(&cross)?,
+    );
     check_polynomial(&a)?;
-    check_polynomial(&b)?;
-    let slope = |x: f64| sensitivity_slope(f, &m, x);
+    check_polynomial(&c)?;
     let at_zero = distance(f, 0.0);
     let at_infinity = high_frequency_distance(f);
-    let mut best = f64::INFINITY;
+    let (mut best_x, mut best) = (f64::NAN, f64::INFINITY);
     for &x in seeds.iter().chain(&[1.0]) {
         if x > 0.0 && x.is_finite() {
-            best = best.min(distance(f, x));
+            let v = distance(f, x);
+            if v < best {
+                (best_x, best) = (x, v);
+            }
         }
     }
     if !best.is_finite() {
@@ -485,12 +507,15 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<f64>> {
         if !(at_zero >= gamma && at_infinity >= gamma) {
             return Ok(None);
         }
-        let e = b.try_sub(&a.try_scale(gamma * gamma)?)?;
+        // |N + D|² − γ²·|D|² = c + (1 − γ²)·a
+        let e = c.try_add(&a.try_scale((1.0 - gamma) * (1.0 + gamma))?)?;
         if e.is_zero() || e.degree() == 0 {
             return Ok(None);
         }
         check_polynomial(&e)?;
-        let mut roots: Vec<f64> = real_roots(&e)?
+        // proposals only (near-real roots too: on ill-conditioned loops a crossing can come
+        // out as a complex pair); each interval is judged by |1 + L| at its midpoint
+        let mut roots: Vec<f64> = real_roots_within(&e, 1e-2)?
             .into_iter()
             .filter(|&x| x > 0.0)
             .map(f64::sqrt)
@@ -498,17 +523,14 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<f64>> {
         roots.sort_by(f64::total_cmp);
         let mut improved = false;
         for w in roots.windows(2) {
-            let (lo, hi) = (w[0], w[1]);
-            let mid = 0.5 * (lo + hi);
-            let mut v = distance(f, mid);
+            let mid = 0.5 * (w[0] + w[1]);
+            let v = distance(f, mid);
             if v.is_nan() || v >= gamma {
                 continue;
             }
-            if slope(lo) < 0.0 && slope(hi) > 0.0 {
-                v = v.min(distance(f, solve_bracket(&slope, lo, hi, mid)));
-            }
+            let (x, v) = local_minimum(f, &m, w[0], w[1]).unwrap_or((mid, v));
             if v < best {
-                best = v;
+                (best_x, best) = (x, v);
                 improved = true;
             }
         }
@@ -516,10 +538,46 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<f64>> {
             // an interior minimum indistinguishable from an end value is left to the
             // classification, which drops critical points within 1e-12 of the limit
             let clear = |end: f64| best < end * (1.0 - 1e-9);
-            return Ok((clear(at_zero) && clear(at_infinity)).then_some(best));
+            return Ok((clear(at_zero) && clear(at_infinity)).then_some((best_x, best)));
         }
     }
     Ok(None)
+}
+
+/// The lowest |1 + L(jx)| found at a critical point in [lo, hi] (an interval of the level
+/// set, |1 + L| below γ inside): the slope's root when it falls at `lo` and rises at `hi`;
+/// otherwise (ends misplaced by an ill-conditioned level polynomial) the best of 33
+/// log-spaced samples, refined in its neighbours' bracket when the slope changes sign there.
+/// Returns (x, |1 + L(jx)|), `None` for a degenerate interval.
+fn local_minimum(f: &Frame, m: &Polynomial, lo: f64, hi: f64) -> Option<(f64, f64)> {
+    let slope = |x: f64| sensitivity_slope(f, m, x);
+    if slope(lo) < 0.0 && slope(hi) > 0.0 {
+        let x = solve_bracket(&slope, lo, hi, 0.5 * (lo + hi));
+        return Some((x, distance(f, x)));
+    }
+    if !(lo > 0.0 && hi > lo && hi.is_finite()) {
+        return None;
+    }
+    const SAMPLES: usize = 33;
+    let ratio = (hi / lo).powf(1.0 / (SAMPLES - 1) as f64);
+    let xs: Vec<f64> = (0..SAMPLES).map(|k| lo * ratio.powi(k as i32)).collect();
+    let (k, v) =
+        xs.iter()
+            .map(|&x| distance(f, x))
+            .enumerate()
+            .fold(
+                (0, f64::INFINITY),
+                |acc, (k, v)| if v < acc.1 { (k, v) } else { acc },
+            );
+    let (a, b) = (xs[k.saturating_sub(1)], xs[(k + 1).min(SAMPLES - 1)]);
+    if slope(a) < 0.0 && slope(b) > 0.0 {
+        let x = solve_bracket(&slope, a, b, xs[k]);
+        let vx = distance(f, x);
+        if vx <= v {
+            return Some((x, vx));
+        }
+    }
+    Some((xs[k], v))
 }
 
 /// lim |1 + L(jx)| as x → ∞ (for a discrete loop, at the Nyquist frequency).
@@ -605,14 +663,36 @@ pub fn all_margins<L: super::SisoLoop + ?Sized>(l: &L) -> Result<AllMargins> {
 
 fn rational_all_margins(l: &TransferFunction) -> Result<AllMargins> {
     let f = Frame::of(l);
-    let (mut a, _) = rational_crossings(&f)?;
-    a.sensitivity_peaks = sensitivity_minima(&f)?
+    let (mut a, mut seeds) = rational_crossings(&f)?;
+    let minima = sensitivity_minima(&f)?;
+    // The critical-point condition has twice the degree of the level polynomials and can
+    // lose a minimum to rounding on ill-conditioned loops: the level set, seeded with the
+    // classified minima, confirms the lowest one or finds the one missed.
+    seeds.extend(
+        minima
+            .iter()
+            .filter(|(w, _)| f.ts.is_none_or(|ts| *w < PI / ts))
+            .map(|&(w, _)| f.frame_of(w)),
+    );
+    let lowest = minima.iter().map(|m| m.1).fold(f64::INFINITY, f64::min);
+    let mut peaks: Vec<SensitivityPeak> = minima
         .into_iter()
         .map(|(w, d)| SensitivityPeak {
             frequency: w,
             distance: d,
         })
         .collect();
+    if let Some((x, v)) = stability_margin_level_set(&f, &seeds)? {
+        if v < lowest * (1.0 - 1e-12) {
+            let w = f.omega(x);
+            peaks.push(SensitivityPeak {
+                frequency: w,
+                distance: v,
+            });
+            peaks.sort_by(|p, q| p.frequency.total_cmp(&q.frequency));
+        }
+    }
+    a.sensitivity_peaks = peaks;
     Ok(a)
 }
 
@@ -671,7 +751,7 @@ fn rational_margins(l: &TransferFunction) -> Result<(AllMargins, f64)> {
     let f = Frame::of(l);
     let (a, seeds) = rational_crossings(&f)?;
     let sm = match stability_margin_level_set(&f, &seeds)? {
-        Some(v) => v,
+        Some((_, v)) => v,
         None => sensitivity_minima(&f)?
             .into_iter()
             .map(|(_, d)| d)

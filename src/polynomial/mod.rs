@@ -26,7 +26,7 @@ mod roots;
 pub(crate) use bilinear::bilinear_image;
 pub(crate) use jw::{jw_abs2, jw_parts};
 pub use roots::MAX_ROOT_BACKWARD_ERROR;
-pub(crate) use roots::{real_roots, robust_roots};
+pub(crate) use roots::{real_roots, real_roots_within, robust_roots};
 
 pub use display::PolynomialDisplay;
 pub use ops::MAX_POLYNOMIAL_DEGREE;

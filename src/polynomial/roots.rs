@@ -296,13 +296,22 @@ pub(crate) fn shift(p: &Polynomial, c: f64) -> Polynomial {
 
 /// Real roots of a univariate polynomial (|Im| ≤ 1e-7 relative), polished by Newton steps.
 pub(crate) fn real_roots(p: &Polynomial) -> Result<Vec<f64>> {
+    real_roots_within(p, 1e-7)
+}
+
+/// The real parts of the roots within `tol` (relative, |Im| ≤ tol·max(|z|, 1)) of the real
+/// axis, polished by Newton steps on the real line where those lower |p|: for callers that
+/// treat the roots as proposals and check them on a better-conditioned function (a real
+/// root of an ill-conditioned polynomial can come out of the eigenvalue iteration as a
+/// complex pair well beyond 1e-7).
+pub(crate) fn real_roots_within(p: &Polynomial, tol: f64) -> Result<Vec<f64>> {
     if p.degree() == 0 {
         return Ok(Vec::new());
     }
     let dp = p.try_derivative()?;
     let mut out = Vec::new();
     for z in robust_roots_with(p, false)? {
-        if z.im.abs() > 1e-7 * z.norm().max(1.0) {
+        if z.im.abs() > tol * z.norm().max(1.0) {
             continue;
         }
         let mut x = z.re;
