@@ -458,16 +458,17 @@ fn sensitivity_slope(f: &Frame, m: &Polynomial, x: f64) -> f64 {
 /// its next level set: a lower minimum is missed only if it is within this of the one found.
 const LEVEL_MARGIN: f64 = 1e-13;
 
-/// The smallest |1 + L| over the frame frequencies x > 0 when it is attained at an interior
-/// point (a local minimum), by level sets (the SISO form of the Boyd–Balakrishnan /
-/// Bruinsma–Steinbuch iteration for ‖S‖∞, *Systems & Control Letters* 14 (1990) 287–293):
-/// with γ just under the best value found, the real roots of |N + D|² − γ²·|D|² (a polynomial
-/// in x², half the degree of the critical-point condition) bound every interval where
-/// |1 + L| < γ; the critical point inside each is solved on the well-conditioned slope and
-/// lowers γ, until no interval is left. `None` when the infimum is approached at x → 0 or
-/// x → ∞ (or the iteration does not settle in 32 rounds): the caller classifies the critical
-/// points instead. The roots only propose intervals; every value kept is |N + D|/|D|
-/// evaluated directly.
+/// The smallest |1 + L| over the frame frequencies x > 0 and where it is, (x, value), when
+/// it is attained at an interior point (a local minimum), by level sets (the SISO form of the
+/// Boyd–Balakrishnan / Bruinsma–Steinbuch iteration for ‖S‖∞: Boyd & Balakrishnan, *Systems
+/// & Control Letters* 15 (1990) 1–7; Bruinsma & Steinbuch, *Systems & Control Letters* 14
+/// (1990) 287–293). With γ just under the best value found and under the end values at
+/// x → 0 and ∞, the real roots of |N + D|² − γ²·|D|² (a polynomial in x², half the degree of
+/// the critical-point condition) bound every interval where |1 + L| < γ; the critical point
+/// inside each is solved on the well-conditioned slope and lowers γ, until no interval is
+/// left. `None` when the infimum is approached at x → 0 or x → ∞ (or the iteration does not
+/// settle in 32 rounds): the caller classifies the critical points instead. The roots only
+/// propose intervals; every value kept is |N + D|/|D| evaluated directly.
 fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f64)>> {
     let m = f.num.try_add(&f.den)?;
     // a = |D|² and c = |N + D|² − |D|² = |N|² + 2·Re(N·conj D) as polynomials in x², c
@@ -498,15 +499,26 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
             }
         }
     }
-    if !best.is_finite() {
-        return Ok(None);
+    if at_zero.is_nan() || at_infinity.is_nan() {
+        return Ok(None); // 0/0 at x = 0: classified the long way
+    }
+    // downhill from the lowest seed first: when that reaches the global minimum (the usual
+    // case, near the crossover) the first level set is already the certificate
+    if best_x.is_finite() {
+        if let Some((x, v)) = descend(f, &m, best_x) {
+            if v < best {
+                (best_x, best) = (x, v);
+            }
+        }
     }
     for _ in 0..32 {
-        let gamma = best * (1.0 - LEVEL_MARGIN);
-        // NaN (0/0 at x = 0) is not ≥ γ either: classified the long way
-        if !(at_zero >= gamma && at_infinity >= gamma) {
+        // below the end values too, so that every interval of the level set is bounded and
+        // holds an interior minimum (a dip under the high-frequency limit, say)
+        let level = best.min(at_zero).min(at_infinity);
+        if !level.is_finite() {
             return Ok(None);
         }
+        let gamma = level * (1.0 - LEVEL_MARGIN);
         // |N + D|² − γ²·|D|² = c + (1 − γ²)·a
         let e = c.try_add(&a.try_scale((1.0 - gamma) * (1.0 + gamma))?)?;
         if e.is_zero() || e.degree() == 0 {
@@ -523,7 +535,9 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
         roots.sort_by(f64::total_cmp);
         let mut improved = false;
         for w in roots.windows(2) {
-            let mid = 0.5 * (w[0] + w[1]);
+            // the geometric mean: on a wide interval (up to a far high-frequency end) the
+            // arithmetic one lies where |1 + L| is within rounding of γ
+            let mid = (w[0] * w[1]).sqrt();
             let v = distance(f, mid);
             if v.is_nan() || v >= gamma {
                 continue;
@@ -537,11 +551,40 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
         if !improved {
             // an interior minimum indistinguishable from an end value is left to the
             // classification, which drops critical points within 1e-12 of the limit
-            let clear = |end: f64| best < end * (1.0 - 1e-9);
-            return Ok((clear(at_zero) && clear(at_infinity)).then_some((best_x, best)));
+            let clear = best < at_zero.min(at_infinity) * (1.0 - 1e-9);
+            return Ok(clear.then_some((best_x, best)));
         }
     }
     Ok(None)
+}
+
+/// The local minimum of |1 + L(jx)| downhill from x₀ > 0, (x, value): geometric steps in
+/// the direction the slope falls (1 %, doubling up to a factor 2, at most 64) until it
+/// rises, then [`local_minimum`] in that bracket. `None` when the slope is zero or not finite
+/// at x₀, or no rise is met (the function falls towards x → 0 or ∞). A heuristic that may
+/// step over a narrow dip: the level sets that follow find what it missed.
+fn descend(f: &Frame, m: &Polynomial, x0: f64) -> Option<(f64, f64)> {
+    let slope = |x: f64| sensitivity_slope(f, m, x);
+    let s0 = slope(x0);
+    if !(s0.is_finite() && s0 != 0.0) {
+        return None;
+    }
+    let right = s0 < 0.0;
+    let (mut a, mut h) = (x0, 0.01);
+    for _ in 0..64 {
+        let b = if right { a * (1.0 + h) } else { a / (1.0 + h) };
+        let sb = slope(b);
+        if !(b > 0.0 && b.is_finite() && sb.is_finite()) {
+            return None;
+        }
+        if (sb > 0.0) == right {
+            let (lo, hi) = if right { (a, b) } else { (b, a) };
+            return local_minimum(f, m, lo, hi);
+        }
+        a = b;
+        h = (2.0 * h).min(1.0);
+    }
+    None
 }
 
 /// The lowest |1 + L(jx)| found at a critical point in [lo, hi] (an interval of the level
@@ -552,7 +595,21 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
 fn local_minimum(f: &Frame, m: &Polynomial, lo: f64, hi: f64) -> Option<(f64, f64)> {
     let slope = |x: f64| sensitivity_slope(f, m, x);
     if slope(lo) < 0.0 && slope(hi) > 0.0 {
-        let x = solve_bracket(&slope, lo, hi, 0.5 * (lo + hi));
+        // bisection in log x down to a factor 2 (regula falsi stalls at the end of a wide
+        // bracket where the slope is tiny), then the superlinear solve
+        let (mut a, mut b) = (lo, hi);
+        for _ in 0..64 {
+            if b <= 2.0 * a {
+                break;
+            }
+            let c = (a * b).sqrt();
+            if slope(c) < 0.0 {
+                a = c;
+            } else {
+                b = c;
+            }
+        }
+        let x = solve_bracket(&slope, a, b, 0.5 * (a + b));
         return Some((x, distance(f, x)));
     }
     if !(lo > 0.0 && hi > lo && hi.is_finite()) {
