@@ -23,7 +23,7 @@ use core::f64::consts::PI;
 
 use num_complex::Complex64;
 
-use crate::polynomial::{bilinear_image, jw_abs2, jw_parts, real_roots, real_roots_within};
+use crate::polynomial::{bilinear_image, jw_abs2, real_roots, real_roots_within, JwSplit};
 use crate::{Error, Polynomial, Result, TransferFunction};
 
 /// A phase crossover (L real and negative) and the gain margin there.
@@ -142,24 +142,30 @@ pub(super) struct Frame {
     den: Polynomial,
     /// `Some(Ts)` for a discrete loop.
     ts: Option<f64>,
+    /// N(jx) and D(jx) split into polynomials in x².
+    n_split: JwSplit,
+    d_split: JwSplit,
 }
 
 impl Frame {
     pub(super) fn of(l: &TransferFunction) -> Frame {
-        match l.sample_time() {
-            None => Frame {
-                num: l.num().clone(),
-                den: l.den().clone(),
-                ts: None,
-            },
+        let (num, den, ts) = match l.sample_time() {
+            None => (l.num().clone(), l.den().clone(), None),
             Some(ts) => {
                 let n = l.num().degree().max(l.den().degree());
-                Frame {
-                    num: bilinear_image(l.num(), n),
-                    den: bilinear_image(l.den(), n),
-                    ts: Some(ts),
-                }
+                (
+                    bilinear_image(l.num(), n),
+                    bilinear_image(l.den(), n),
+                    Some(ts),
+                )
             }
+        };
+        Frame {
+            n_split: JwSplit::of(&num),
+            d_split: JwSplit::of(&den),
+            num,
+            den,
+            ts,
         }
     }
 
@@ -203,17 +209,6 @@ fn compress_even(p: &Polynomial) -> Polynomial {
     let n = p.degree();
     let m = n / 2;
     let c: Vec<f64> = (0..=m).rev().map(|k| p.coeff(2 * k)).collect();
-    Polynomial::from_vec_unchecked(c)
-}
-
-/// Odd powers after dividing by ω: p(ω) = ω·q(ω²) → q.
-fn compress_odd(p: &Polynomial) -> Polynomial {
-    let n = p.degree();
-    if n == 0 {
-        return Polynomial::zero();
-    }
-    let m = (n - 1) / 2;
-    let c: Vec<f64> = (0..=m).rev().map(|k| p.coeff(2 * k + 1)).collect();
     Polynomial::from_vec_unchecked(c)
 }
 
@@ -372,14 +367,12 @@ fn dedup(v: &mut Vec<f64>) {
 /// Frame frequencies x ≥ 0 where L(jx) is real: Im(N·conj D) = Nᵢ·Dᵣ − Nᵣ·Dᵢ = x·q(x²), so
 /// x = 0 and the positive roots of q.
 fn phase_crossings(f: &Frame) -> Result<Vec<f64>> {
-    let (nr, ni) = jw_parts(&f.num);
-    let (dr, di) = jw_parts(&f.den);
-    let h = ni.try_mul(&dr)?.try_sub(&nr.try_mul(&di)?)?;
+    let q = f.n_split.im_times_conj_over_omega(&f.d_split)?;
     let im = |x: f64| {
         let s = Complex64::new(0.0, x);
         (f.num.eval_complex(s) * f.den.eval_complex(s).conj()).im
     };
-    let mut w: Vec<f64> = roots_in_square(&compress_odd(&h))?
+    let mut w: Vec<f64> = roots_in_square(&q)?
         .into_iter()
         .map(|x| refine(&im, x))
         .collect();
@@ -390,12 +383,12 @@ fn phase_crossings(f: &Frame) -> Result<Vec<f64>> {
 
 /// Frame frequencies x > 0 where |L(jx)| = 1: |N|² − |D|², a polynomial in x².
 pub(super) fn gain_crossings(f: &Frame) -> Result<Vec<f64>> {
-    let p = jw_abs2(&f.num)?.try_sub(&jw_abs2(&f.den)?)?;
+    let p = f.n_split.abs2()?.try_sub(&f.d_split.abs2()?)?;
     let g = |x: f64| {
         let s = Complex64::new(0.0, x);
         f.num.eval_complex(s).norm() - f.den.eval_complex(s).norm()
     };
-    let mut w: Vec<f64> = roots_in_square(&compress_even(&p))?
+    let mut w: Vec<f64> = roots_in_square(&p)?
         .into_iter()
         .map(|x| refine(&g, x))
         // a root of |N|² − |D|² where D vanishes too (a jω pole cancelled by N, or N ≡ 0)
@@ -414,35 +407,34 @@ pub(super) fn gain_crossings(f: &Frame) -> Result<Vec<f64>> {
     Ok(w)
 }
 
-/// Critical points x > 0 of |1 + L(jx)|² = b/a (a = |D|², b = |N + D|²): roots of
-/// b'·a − b·a', which is odd in x.
+/// Critical points x > 0 of |1 + L(jx)|² = b/a (a = |D|², b = |N + D|², polynomials in
+/// x² = ω²): roots of b'·a − b·a' (derivatives in x², the ω-derivative over 2ω).
 fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
     // b = a + c with c = |N|² + 2·Re(N·conj D) formed directly: in b'·a − b·a' the a'·a
     // terms cancel exactly, and forming them in floating point leaves rounding noise whose
     // roots are spurious extrema (far out where |1 + L| → 1 is flat).
-    let (nr, ni) = jw_parts(&f.num);
-    let (dr, di) = jw_parts(&f.den);
-    let a = dr.try_mul(&dr)?.try_add(&di.try_mul(&di)?)?;
-    let cross = nr
-        .try_mul(&dr)?
-        .try_add(&ni.try_mul(&di)?)?
-        .try_scale(2.0)?;
-    let c = nr
-        .try_mul(&nr)?
-        .try_add(&ni.try_mul(&ni)?)?
-        .try_add(&cross)?;
+    let (a, c) = sensitivity_parts(f)?;
     let t = c
         .try_derivative()?
         .try_mul(&a)?
         .try_sub(&c.try_mul(&a.try_derivative()?)?)?;
     let m = f.num.try_add(&f.den)?;
     let slope = |x: f64| sensitivity_slope(f, &m, x);
-    let mut w: Vec<f64> = roots_in_square(&compress_odd(&t))?
+    let mut w: Vec<f64> = roots_in_square(&t)?
         .into_iter()
         .map(|x| refine(&slope, x))
         .collect();
     dedup(&mut w);
     Ok(w)
+}
+
+/// a = |D|² and c = |N + D|² − |D|² = |N|² + 2·Re(N·conj D) as polynomials in x², c formed
+/// directly (not as a difference of nearly equal polynomials where |1 + L| ≈ 1).
+fn sensitivity_parts(f: &Frame) -> Result<(Polynomial, Polynomial)> {
+    let a = f.d_split.abs2()?;
+    let cross = f.n_split.re_times_conj(&f.d_split)?.try_scale(2.0)?;
+    let c = f.n_split.abs2()?.try_add(&cross)?;
+    Ok((a, c))
 }
 
 /// The sign-carrying slope d/dx ln|1 + L(jx)|² / 2 = Re(j·M'/M − j·D'/D) at frame frequency
@@ -471,21 +463,7 @@ const LEVEL_MARGIN: f64 = 1e-13;
 /// propose intervals; every value kept is |N + D|/|D| evaluated directly.
 fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f64)>> {
     let m = f.num.try_add(&f.den)?;
-    // a = |D|² and c = |N + D|² − |D|² = |N|² + 2·Re(N·conj D) as polynomials in x², c
-    // formed directly: |1 + L| near 1 (a small loop gain) would leave γ²·a and |N + D|²
-    // nearly equal, and their difference rounding noise
-    let (nr, ni) = jw_parts(&f.num);
-    let (dr, di) = jw_parts(&f.den);
-    let a = compress_even(&dr.try_mul(&dr)?.try_add(&di.try_mul(&di)?)?);
-    let cross = nr
-        .try_mul(&dr)?
-        .try_add(&ni.try_mul(&di)?)?
-        .try_scale(2.0)?;
-    let c = compress_even(
-        &nr.try_mul(&nr)?
-            .try_add(&ni.try_mul(&ni)?)?
-            .try_add(&cross)?,
-    );
+    let (a, c) = sensitivity_parts(f)?;
     check_polynomial(&a)?;
     check_polynomial(&c)?;
     let at_zero = distance(f, 0.0);

@@ -24,7 +24,7 @@ mod ops;
 mod roots;
 
 pub(crate) use bilinear::bilinear_image;
-pub(crate) use jw::{jw_abs2, jw_parts};
+pub(crate) use jw::{jw_abs2, jw_parts, JwSplit};
 pub use roots::MAX_ROOT_BACKWARD_ERROR;
 pub(crate) use roots::{real_roots, real_roots_within, robust_roots};
 
