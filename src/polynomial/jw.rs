@@ -46,7 +46,7 @@ impl JwSplit {
     /// The split of `p`: s^{2i} → (−1)^i·x^i into E and s^{2i+1} → (−1)^i·x^i into O.
     pub(crate) fn of(p: &Polynomial) -> JwSplit {
         let n = p.degree();
-        let sign = |i: usize| if i % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = |i: usize| if i.is_multiple_of(2) { 1.0 } else { -1.0 };
         let even: Vec<f64> = (0..=n / 2)
             .rev()
             .map(|i| sign(i) * p.coeff(2 * i))
