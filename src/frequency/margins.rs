@@ -418,7 +418,7 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
         .try_derivative()?
         .try_mul(&a)?
         .try_sub(&c.try_mul(&a.try_derivative()?)?)?;
-    let m = f.num.try_add(&f.den)?;
+    let m = JwSplit::of(&f.num.try_add(&f.den)?);
     let slope = |x: f64| sensitivity_slope(f, &m, x);
     let mut w: Vec<f64> = roots_in_square(&t)?
         .into_iter()
@@ -437,13 +437,29 @@ fn sensitivity_parts(f: &Frame) -> Result<(Polynomial, Polynomial)> {
     Ok((a, c))
 }
 
-/// The sign-carrying slope d/dx ln|1 + L(jx)|² / 2 = Re(j·M'/M − j·D'/D) at frame frequency
-/// x, with M = N + D (`m`).
-fn sensitivity_slope(f: &Frame, m: &Polynomial, x: f64) -> f64 {
-    let s = Complex64::new(0.0, x);
-    let (mv, md) = eval_with_derivative(m, s);
-    let (dv, dd) = eval_with_derivative(&f.den, s);
-    (dd / dv).im - (md / mv).im
+/// A slope of |1 + L(jx)| with its sign (positive where it rises): d/dy ln|M|² − d/dy ln|D|²
+/// in y = x² (M = N + D split in `m`), which is d/dx ln|1 + L(jx)|² over 2x; real
+/// arithmetic on the half-length split polynomials.
+fn sensitivity_slope(f: &Frame, m: &JwSplit, x: f64) -> f64 {
+    let y = x * x;
+    log_abs2_slope(m, y) - log_abs2_slope(&f.d_split, y)
+}
+
+/// d/dy ln|P|² = (2·E·E′ + O² + 2y·O·O′)/(E² + y·O²) at y = ω², for P(jω) = E(y) + jω·O(y).
+fn log_abs2_slope(p: &JwSplit, y: f64) -> f64 {
+    let (e, de) = eval_real_with_derivative(&p.even, y);
+    let (o, d_o) = eval_real_with_derivative(&p.odd, y);
+    (2.0 * e * de + o * o + 2.0 * y * o * d_o) / (e * e + y * o * o)
+}
+
+/// p(y) and p′(y) by Horner.
+fn eval_real_with_derivative(p: &Polynomial, y: f64) -> (f64, f64) {
+    let (mut v, mut dv) = (0.0, 0.0);
+    for &c in p.coeffs() {
+        dv = dv * y + v;
+        v = v * y + c;
+    }
+    (v, dv)
 }
 
 /// Relative depth under the best value found at which [`stability_margin_level_set`] takes
@@ -462,7 +478,7 @@ const LEVEL_MARGIN: f64 = 1e-13;
 /// settle in 32 rounds): the caller classifies the critical points instead. The roots only
 /// propose intervals; every value kept is |N + D|/|D| evaluated directly.
 fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f64)>> {
-    let m = f.num.try_add(&f.den)?;
+    let m = JwSplit::of(&f.num.try_add(&f.den)?);
     let (a, c) = sensitivity_parts(f)?;
     check_polynomial(&a)?;
     check_polynomial(&c)?;
@@ -541,7 +557,7 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
 /// rises, then [`local_minimum`] in that bracket. `None` when the slope is zero or not finite
 /// at x₀, or no rise is met (the function falls towards x → 0 or ∞). A heuristic that may
 /// step over a narrow dip: the level sets that follow find what it missed.
-fn descend(f: &Frame, m: &Polynomial, x0: f64) -> Option<(f64, f64)> {
+fn descend(f: &Frame, m: &JwSplit, x0: f64) -> Option<(f64, f64)> {
     let slope = |x: f64| sensitivity_slope(f, m, x);
     let s0 = slope(x0);
     if !(s0.is_finite() && s0 != 0.0) {
@@ -570,7 +586,7 @@ fn descend(f: &Frame, m: &Polynomial, x0: f64) -> Option<(f64, f64)> {
 /// otherwise (ends misplaced by an ill-conditioned level polynomial) the best of 33
 /// log-spaced samples, refined in its neighbours' bracket when the slope changes sign there.
 /// Returns (x, |1 + L(jx)|), `None` for a degenerate interval.
-fn local_minimum(f: &Frame, m: &Polynomial, lo: f64, hi: f64) -> Option<(f64, f64)> {
+fn local_minimum(f: &Frame, m: &JwSplit, lo: f64, hi: f64) -> Option<(f64, f64)> {
     let slope = |x: f64| sensitivity_slope(f, m, x);
     if slope(lo) < 0.0 && slope(hi) > 0.0 {
         // bisection in log x down to a factor 2 (regula falsi stalls at the end of a wide
