@@ -132,13 +132,36 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     } else {
         0.0
     };
+    let n = omega.len();
+    // The kernel writes |G|, 20·log₁₀|G| and the principal arg (radians, into `phase_deg`)
+    // for every frequency; the unwrapping pass below then turns the arg into the unwrapped
+    // phase in degrees in place. No allocation beyond the output vectors.
     let mut out = Bode {
         omega: omega.to_vec(),
-        magnitude: Vec::with_capacity(omega.len()),
-        magnitude_db: Vec::with_capacity(omega.len()),
-        phase_deg: Vec::with_capacity(omega.len()),
+        magnitude: vec![0.0; n],
+        magnitude_db: vec![0.0; n],
+        phase_deg: vec![0.0; n],
     };
     let ts = g.sample_time();
+    match ts {
+        None => continuous_kernel(
+            g.num().coeffs(),
+            g.den().coeffs(),
+            omega,
+            &mut out.magnitude,
+            &mut out.magnitude_db,
+            &mut out.phase_deg,
+        ),
+        Some(ts) => {
+            for (k, &w) in omega.iter().enumerate() {
+                let v = g.eval(Complex64::from_polar(1.0, w * ts));
+                let (mag, db, arg) = polar_db(v.re, v.im);
+                out.magnitude[k] = mag;
+                out.magnitude_db[k] = db;
+                out.phase_deg[k] = arg;
+            }
+        }
+    }
     // The branch reference only has to be right to within ±π: it is a sum of continuous
     // factor phases (conjugate pairs merged into one quadratic factor) from a polynomial
     // arctangent accurate to 2e-5 rad, so one exact `atan2` per frequency (of G itself) is
@@ -146,12 +169,16 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     let zf = Factors::new(&zeros);
     let pf = Factors::new(&poles);
     let exact_reference = zeros.len() + poles.len() > 10_000;
-    let reference = |w: f64, x: Complex64| {
+    let reference = |w: f64| {
         if exact_reference {
             let contribution =
                 |roots: &[Complex64]| roots.iter().map(|r| factor_arg(w, ts, *r)).sum::<f64>();
             gain_arg + contribution(&zeros) - contribution(&poles)
         } else {
+            let x = match ts {
+                None => Complex64::new(0.0, w),
+                Some(ts) => Complex64::from_polar(1.0, w * ts),
+            };
             gain_arg + zf.phase(w, x, ts) - pf.phase(w, x, ts)
         }
     };
@@ -160,67 +187,173 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     // (the largest slope of arctan((ω − b)/a) on it). When the sum over all factors is
     // below `STEP_BOUND` < π, the true change is the principal value of the change of arg G
     // and the phase is carried from the previous frequency with no reference needed.
-    // `slow_sum` = Σ 1/|a| bounds the sum with d = 0 (∞ with a root on the axis).
+    // `slow_sum` = Σ 1/|a| bounds the sum with d = 0 (∞ with a root on the axis). Next
+    // cheapest: over a block of `BLOCK` steps, d is at least the distance from b to the
+    // block's whole range of ω, so one sum per block bounds every step in it.
     const STEP_BOUND: f64 = 2.5;
+    const BLOCK: usize = 32;
     let axis: Vec<(f64, f64)> = zeros
         .iter()
         .chain(&poles)
         .map(|r| (r.re.abs(), r.im))
         .collect();
     let slow_sum: f64 = axis.iter().map(|&(a, _)| 1.0 / a).sum();
-    let step_bound = |w0: f64, w1: f64| -> f64 {
-        let (lo, hi) = if w0 <= w1 { (w0, w1) } else { (w1, w0) };
-        let dw = hi - lo;
-        if dw * slow_sum < STEP_BOUND {
-            return dw * slow_sum;
-        }
+    // Σ a/(a² + d²) with d the distance from b to [lo, hi]; NaN for a root on the axis
+    // inside it (a = d = 0), which fails every `< STEP_BOUND` test.
+    let slope_sum = |lo: f64, hi: f64| -> f64 {
         let mut sum = 0.0;
         for &(a, b) in &axis {
             let d = (lo - b).max(b - hi).max(0.0);
-            sum += dw * a / (a * a + d * d);
+            sum += a / (a * a + d * d);
         }
-        // NaN (a root on the axis inside the interval) fails the test below.
         sum
     };
+    let mut block: Option<(usize, f64)> = None; // (block index, slope sum over its range)
     let mut previous: Option<(f64, f64, f64)> = None; // (ω, arg G, phase)
-    for &w in omega {
-        let (v, x) = match ts {
-            None => (
-                g.num().eval_jw(w) / g.den().eval_jw(w),
-                Complex64::new(0.0, w),
-            ),
-            Some(ts) => {
-                let x = Complex64::from_polar(1.0, w * ts);
-                (g.eval(x), x)
-            }
-        };
-        let exact = v.arg();
+    for k in 0..n {
+        let w = omega[k];
+        let exact = out.phase_deg[k];
         let carried = match previous {
-            Some((w0, arg0, phase0)) if ts.is_none() && exact.is_finite() => {
-                let bound = step_bound(w0, w);
-                (bound < STEP_BOUND).then(|| {
+            Some((w0, arg0, phase0)) if ts.is_none() && exact.is_finite() && phase0.is_finite() => {
+                let dw = (w - w0).abs();
+                let ok = dw * slow_sum < STEP_BOUND || {
+                    let b = k / BLOCK;
+                    let s = match block {
+                        Some((i, s)) if i == b => s,
+                        _ => {
+                            // the block's steps end at k' ∈ [b·BLOCK, (b+1)·BLOCK) and start
+                            // one frequency earlier
+                            let range =
+                                &omega[(b * BLOCK).saturating_sub(1)..n.min((b + 1) * BLOCK)];
+                            let lo = range.iter().copied().fold(f64::INFINITY, f64::min);
+                            let hi = range.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                            let s = slope_sum(lo, hi);
+                            block = Some((b, s));
+                            s
+                        }
+                    };
+                    dw * s < STEP_BOUND || dw * slope_sum(w0.min(w), w0.max(w)) < STEP_BOUND
+                };
+                ok.then(|| {
+                    // the principal value of the step: arg0 and exact are in [−π, π]
                     let step = exact - arg0;
-                    phase0 + step - 2.0 * PI * (step / (2.0 * PI)).round()
+                    let wrap = if step >= PI {
+                        2.0 * PI
+                    } else if step <= -PI {
+                        -2.0 * PI
+                    } else {
+                        0.0
+                    };
+                    phase0 + step - wrap
                 })
             }
             _ => None,
         };
         let phase = carried.unwrap_or_else(|| {
-            let reference = reference(w, x);
+            let reference = reference(w);
             exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round()
         });
         previous = Some((w, exact, phase));
-        let mag2 = v.norm_sqr();
-        let mag = if mag2.is_finite() && mag2 > f64::MIN_POSITIVE {
-            mag2.sqrt()
-        } else {
-            v.norm()
-        };
-        out.magnitude.push(mag);
-        out.magnitude_db.push(20.0 * mag.log10());
-        out.phase_deg.push(phase.to_degrees());
+        out.phase_deg[k] = phase.to_degrees();
     }
     Ok(out)
+}
+
+/// Frequencies per chunk of the continuous-time kernel: each step below is written once per
+/// lane on plain arrays, which LLVM turns into vector instructions (two f64 per SSE2
+/// register, four per AVX2 one).
+const LANES: usize = 8;
+
+/// |G(jω)|, 20·log₁₀|G(jω)| and the principal arg G(jω) (radians) of G = N/D for every ω,
+/// `LANES` frequencies at a time. Bit for bit the values of
+/// [`TransferFunction::freq_response`] (the same Horner recurrence and complex division) up
+/// to the final `hypot`/`log10`/`atan2`, which are [`super::fastmath`]'s (within 2 ulp of
+/// libm).
+fn continuous_kernel(
+    num: &[f64],
+    den: &[f64],
+    omega: &[f64],
+    magnitude: &mut [f64],
+    magnitude_db: &mut [f64],
+    arg: &mut [f64],
+) {
+    let n = omega.len();
+    let mut k = 0;
+    while k < n {
+        let m = LANES.min(n - k);
+        // the last, partial chunk is padded with its own first frequency
+        let mut w = [omega[k]; LANES];
+        w[..m].copy_from_slice(&omega[k..k + m]);
+        let (mag, db, a) = continuous_lanes(num, den, &w);
+        magnitude[k..k + m].copy_from_slice(&mag[..m]);
+        magnitude_db[k..k + m].copy_from_slice(&db[..m]);
+        arg[k..k + m].copy_from_slice(&a[..m]);
+        k += m;
+    }
+}
+
+/// [`continuous_kernel`] on one chunk.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn continuous_lanes(
+    num: &[f64],
+    den: &[f64],
+    w: &[f64; LANES],
+) -> ([f64; LANES], [f64; LANES], [f64; LANES]) {
+    // N(jω) and D(jω): `Polynomial::eval_jw`'s recurrence, lane by lane
+    let horner = |c: &[f64]| {
+        let (mut re, mut im) = ([0.0f64; LANES], [0.0f64; LANES]);
+        for &c in c {
+            for l in 0..LANES {
+                let r = -im[l] * w[l] + c;
+                im[l] = re[l] * w[l];
+                re[l] = r;
+            }
+        }
+        (re, im)
+    };
+    let (nr, ni) = horner(num);
+    let (dr, di) = horner(den);
+    let (mut mag, mut db, mut arg) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let mut slow = false;
+    for l in 0..LANES {
+        // num-complex's division: (a + jb)/(c + jd) = ((ac + bd) + j(bc − ad))/(c² + d²)
+        let norm_sqr = dr[l] * dr[l] + di[l] * di[l];
+        let re = (nr[l] * dr[l] + ni[l] * di[l]) / norm_sqr;
+        let im = (ni[l] * dr[l] - nr[l] * di[l]) / norm_sqr;
+        let mag2 = re * re + im * im;
+        slow |= !(mag2.is_finite() && mag2 > f64::MIN_POSITIVE);
+        mag[l] = mag2.sqrt();
+        arg[l] = super::fastmath::atan2(im, re);
+        db[l] = 20.0 * super::fastmath::log10(mag[l]);
+    }
+    // |G|² over- or underflowed in some lane: `hypot` there (rare; a jump, not a select)
+    if slow {
+        for l in 0..LANES {
+            let v = Complex64::new(nr[l], ni[l]) / Complex64::new(dr[l], di[l]);
+            let (m, d, _) = polar_db(v.re, v.im);
+            mag[l] = m;
+            db[l] = d;
+        }
+    }
+    (mag, db, arg)
+}
+
+/// (|v|, 20·log₁₀|v|, arg v) of v = re + j·im: |v| as √(re² + im²) where that neither over-
+/// nor underflows, `hypot` otherwise.
+#[inline(always)]
+fn polar_db(re: f64, im: f64) -> (f64, f64, f64) {
+    let mag2 = re * re + im * im;
+    let mag = if mag2.is_finite() && mag2 > f64::MIN_POSITIVE {
+        mag2.sqrt()
+    } else {
+        re.hypot(im)
+    };
+    (
+        mag,
+        20.0 * super::fastmath::log10(mag),
+        super::fastmath::atan2(im, re),
+    )
 }
 
 /// arctan(x) for |x| ≤ 1 to within 2e-5 rad (Abramowitz & Stegun 4.4.49).

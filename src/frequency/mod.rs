@@ -39,6 +39,7 @@
 pub mod bode;
 pub mod delayed;
 pub mod disk;
+mod fastmath;
 pub mod loop_margins;
 pub mod margins;
 pub mod nyquist;
