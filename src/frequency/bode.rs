@@ -114,12 +114,18 @@ pub fn bode<L: super::SisoLoop + ?Sized>(g: &L, omega: &[f64]) -> Result<Bode> {
 }
 
 pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode> {
-    if let Some(&w) = omega.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
-        return Err(Error::InvalidParameter {
-            name: "omega",
-            value: w,
-            reason: "frequencies must be finite and ≥ 0",
-        });
+    // a reduction without early exit (it vectorises), then the first offender
+    if omega
+        .iter()
+        .fold(false, |bad, &w| bad | !(0.0..f64::INFINITY).contains(&w))
+    {
+        if let Some(&w) = omega.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+            return Err(Error::InvalidParameter {
+                name: "omega",
+                value: w,
+                reason: "frequencies must be finite and ≥ 0",
+            });
+        }
     }
     let zeros = if g.num().is_zero() {
         Vec::new()
@@ -138,9 +144,9 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     // phase in degrees in place. No allocation beyond the output vectors.
     let mut out = Bode {
         omega: omega.to_vec(),
-        magnitude: vec![0.0; n],
-        magnitude_db: vec![0.0; n],
-        phase_deg: vec![0.0; n],
+        magnitude: Vec::with_capacity(n),
+        magnitude_db: Vec::with_capacity(n),
+        phase_deg: Vec::with_capacity(n),
     };
     let ts = g.sample_time();
     match ts {
@@ -148,17 +154,19 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
             g.num().coeffs(),
             g.den().coeffs(),
             omega,
-            &mut out.magnitude,
-            &mut out.magnitude_db,
-            &mut out.phase_deg,
+            [
+                &mut out.magnitude,
+                &mut out.magnitude_db,
+                &mut out.phase_deg,
+            ],
         ),
         Some(ts) => {
-            for (k, &w) in omega.iter().enumerate() {
+            for &w in omega {
                 let v = g.eval(Complex64::from_polar(1.0, w * ts));
                 let (mag, db, arg) = polar_db(v.re, v.im);
-                out.magnitude[k] = mag;
-                out.magnitude_db[k] = db;
-                out.phase_deg[k] = arg;
+                out.magnitude.push(mag);
+                out.magnitude_db.push(db);
+                out.phase_deg.push(arg);
             }
         }
     }
@@ -209,51 +217,51 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
         sum
     };
     let mut block: Option<(usize, f64)> = None; // (block index, slope sum over its range)
-    let mut previous: Option<(f64, f64, f64)> = None; // (ω, arg G, phase)
+                                                // the bound of one step when Δω·Σ 1/|a| is not enough: the block's sum, then the step's
+    let mut slow_step_ok = |k: usize, w0: f64, w: f64, dw: f64| {
+        let b = k / BLOCK;
+        let s = match block {
+            Some((i, s)) if i == b => s,
+            _ => {
+                // the block's steps end at k' ∈ [b·BLOCK, (b+1)·BLOCK) and start one
+                // frequency earlier
+                let range = &omega[(b * BLOCK).saturating_sub(1)..n.min((b + 1) * BLOCK)];
+                let lo = range.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = range.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                let s = slope_sum(lo, hi);
+                block = Some((b, s));
+                s
+            }
+        };
+        dw * s < STEP_BOUND || dw * slope_sum(w0.min(w), w0.max(w)) < STEP_BOUND
+    };
+    let continuous = ts.is_none();
+    // the previous frequency, its principal arg and its phase (NaN: none yet)
+    let (mut w0, mut arg0, mut phase0) = (0.0, 0.0, f64::NAN);
     for k in 0..n {
         let w = omega[k];
         let exact = out.phase_deg[k];
-        let carried = match previous {
-            Some((w0, arg0, phase0)) if ts.is_none() && exact.is_finite() && phase0.is_finite() => {
-                let dw = (w - w0).abs();
-                let ok = dw * slow_sum < STEP_BOUND || {
-                    let b = k / BLOCK;
-                    let s = match block {
-                        Some((i, s)) if i == b => s,
-                        _ => {
-                            // the block's steps end at k' ∈ [b·BLOCK, (b+1)·BLOCK) and start
-                            // one frequency earlier
-                            let range =
-                                &omega[(b * BLOCK).saturating_sub(1)..n.min((b + 1) * BLOCK)];
-                            let lo = range.iter().copied().fold(f64::INFINITY, f64::min);
-                            let hi = range.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                            let s = slope_sum(lo, hi);
-                            block = Some((b, s));
-                            s
-                        }
-                    };
-                    dw * s < STEP_BOUND || dw * slope_sum(w0.min(w), w0.max(w)) < STEP_BOUND
-                };
-                ok.then(|| {
-                    // the principal value of the step: arg0 and exact are in [−π, π]
-                    let step = exact - arg0;
-                    let wrap = if step >= PI {
-                        2.0 * PI
-                    } else if step <= -PI {
-                        -2.0 * PI
-                    } else {
-                        0.0
-                    };
-                    phase0 + step - wrap
-                })
-            }
-            _ => None,
-        };
-        let phase = carried.unwrap_or_else(|| {
+        let dw = (w - w0).abs();
+        let carry = continuous
+            && exact.is_finite()
+            && phase0.is_finite()
+            && (dw * slow_sum < STEP_BOUND || slow_step_ok(k, w0, w, dw));
+        let phase = if carry {
+            // the principal value of the step (arg0 and exact are in [−π, π])
+            let step = exact - arg0;
+            let wrap = if step >= PI {
+                2.0 * PI
+            } else if step <= -PI {
+                -2.0 * PI
+            } else {
+                0.0
+            };
+            phase0 + (step - wrap)
+        } else {
             let reference = reference(w);
             exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round()
-        });
-        previous = Some((w, exact, phase));
+        };
+        (w0, arg0, phase0) = (w, exact, phase);
         out.phase_deg[k] = phase.to_degrees();
     }
     Ok(out)
@@ -262,21 +270,38 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
 /// Frequencies per chunk of the continuous-time kernel: each step below is written once per
 /// lane on plain arrays, which LLVM turns into vector instructions (two f64 per SSE2
 /// register, four per AVX2 one).
-const LANES: usize = 8;
+const LANES: usize = 16;
 
 /// |G(jω)|, 20·log₁₀|G(jω)| and the principal arg G(jω) (radians) of G = N/D for every ω,
-/// `LANES` frequencies at a time. Bit for bit the values of
+/// `LANES` frequencies at a time, appended to `out` = [magnitude, dB, arg]. Bit for bit the values of
 /// [`TransferFunction::freq_response`] (the same Horner recurrence and complex division) up
 /// to the final `hypot`/`log10`/`atan2`, which are [`super::fastmath`]'s (within 2 ulp of
 /// libm).
-fn continuous_kernel(
-    num: &[f64],
-    den: &[f64],
-    omega: &[f64],
-    magnitude: &mut [f64],
-    magnitude_db: &mut [f64],
-    arg: &mut [f64],
-) {
+///
+/// On x86-64 CPUs with AVX2 the same code runs compiled for AVX2 (four f64 per register,
+/// three-operand instructions): the same IEEE operations in the same order (Rust never fuses
+/// a·b + c into an FMA), so the results are identical on every CPU.
+fn continuous_kernel(num: &[f64], den: &[f64], omega: &[f64], out: [&mut Vec<f64>; 3]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: `continuous_kernel_avx2` only requires the CPU to support AVX2 (its
+        // `#[target_feature]`), which was detected at run time just above.
+        unsafe { continuous_kernel_avx2(num, den, omega, out) };
+        return;
+    }
+    continuous_kernel_body(num, den, omega, out);
+}
+
+/// [`continuous_kernel_body`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn continuous_kernel_avx2(num: &[f64], den: &[f64], omega: &[f64], out: [&mut Vec<f64>; 3]) {
+    continuous_kernel_body(num, den, omega, out);
+}
+
+/// The loop of [`continuous_kernel`] over chunks of `LANES` frequencies.
+#[inline(always)]
+fn continuous_kernel_body(num: &[f64], den: &[f64], omega: &[f64], mut out: [&mut Vec<f64>; 3]) {
     let n = omega.len();
     let mut k = 0;
     while k < n {
@@ -285,9 +310,10 @@ fn continuous_kernel(
         let mut w = [omega[k]; LANES];
         w[..m].copy_from_slice(&omega[k..k + m]);
         let (mag, db, a) = continuous_lanes(num, den, &w);
-        magnitude[k..k + m].copy_from_slice(&mag[..m]);
-        magnitude_db[k..k + m].copy_from_slice(&db[..m]);
-        arg[k..k + m].copy_from_slice(&a[..m]);
+        let [magnitude, magnitude_db, arg] = &mut out;
+        magnitude.extend_from_slice(&mag[..m]);
+        magnitude_db.extend_from_slice(&db[..m]);
+        arg.extend_from_slice(&a[..m]);
         k += m;
     }
 }
