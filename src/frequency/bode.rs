@@ -299,9 +299,13 @@ fn continuous_kernel_avx2(num: &[f64], den: &[f64], omega: &[f64], out: [&mut Ve
     continuous_kernel_body(num, den, omega, out);
 }
 
-/// The loop of [`continuous_kernel`] over chunks of `LANES` frequencies.
+/// [`continuous_kernel`]'s three passes: G(jω) by chunks of `LANES` frequencies (|G| into
+/// `magnitude`, Re G and Im G parked in `magnitude_db` and `arg`), then arg G, then the dB.
+/// Short passes keep the dependency chain of each loop iteration short, so the CPU overlaps
+/// many iterations (one pass with everything is latency-bound).
 #[inline(always)]
-fn continuous_kernel_body(num: &[f64], den: &[f64], omega: &[f64], mut out: [&mut Vec<f64>; 3]) {
+fn continuous_kernel_body(num: &[f64], den: &[f64], omega: &[f64], out: [&mut Vec<f64>; 3]) {
+    let [magnitude, magnitude_db, arg] = out;
     let n = omega.len();
     let mut k = 0;
     while k < n {
@@ -309,16 +313,22 @@ fn continuous_kernel_body(num: &[f64], den: &[f64], omega: &[f64], mut out: [&mu
         // the last, partial chunk is padded with its own first frequency
         let mut w = [omega[k]; LANES];
         w[..m].copy_from_slice(&omega[k..k + m]);
-        let (mag, db, a) = continuous_lanes(num, den, &w);
-        let [magnitude, magnitude_db, arg] = &mut out;
+        let (mag, re, im) = continuous_lanes(num, den, &w);
         magnitude.extend_from_slice(&mag[..m]);
-        magnitude_db.extend_from_slice(&db[..m]);
-        arg.extend_from_slice(&a[..m]);
+        magnitude_db.extend_from_slice(&re[..m]);
+        arg.extend_from_slice(&im[..m]);
         k += m;
+    }
+    for (a, &re) in arg.iter_mut().zip(magnitude_db.iter()) {
+        *a = super::fastmath::atan2(*a, re);
+    }
+    for (db, &mag) in magnitude_db.iter_mut().zip(magnitude.iter()) {
+        *db = 20.0 * super::fastmath::log10(mag);
     }
 }
 
-/// [`continuous_kernel`] on one chunk.
+/// |G|, Re G and Im G on one chunk: `Polynomial::eval_jw`'s recurrence for N(jω) and D(jω)
+/// and num-complex's division, lane by lane.
 #[inline(always)]
 #[allow(clippy::type_complexity)]
 fn continuous_lanes(
@@ -326,7 +336,6 @@ fn continuous_lanes(
     den: &[f64],
     w: &[f64; LANES],
 ) -> ([f64; LANES], [f64; LANES], [f64; LANES]) {
-    // N(jω) and D(jω): `Polynomial::eval_jw`'s recurrence, lane by lane
     let horner = |c: &[f64]| {
         let (mut re, mut im) = ([0.0f64; LANES], [0.0f64; LANES]);
         for &c in c {
@@ -340,29 +349,26 @@ fn continuous_lanes(
     };
     let (nr, ni) = horner(num);
     let (dr, di) = horner(den);
-    let (mut mag, mut db, mut arg) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let (mut mag, mut vre, mut vim) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
     let mut slow = false;
     for l in 0..LANES {
-        // num-complex's division: (a + jb)/(c + jd) = ((ac + bd) + j(bc − ad))/(c² + d²)
+        // (a + jb)/(c + jd) = ((ac + bd) + j(bc − ad))/(c² + d²)
         let norm_sqr = dr[l] * dr[l] + di[l] * di[l];
         let re = (nr[l] * dr[l] + ni[l] * di[l]) / norm_sqr;
         let im = (ni[l] * dr[l] - nr[l] * di[l]) / norm_sqr;
         let mag2 = re * re + im * im;
         slow |= !(mag2.is_finite() && mag2 > f64::MIN_POSITIVE);
         mag[l] = mag2.sqrt();
-        arg[l] = super::fastmath::atan2(im, re);
-        db[l] = 20.0 * super::fastmath::log10(mag[l]);
+        vre[l] = re;
+        vim[l] = im;
     }
     // |G|² over- or underflowed in some lane: `hypot` there (rare; a jump, not a select)
     if slow {
         for l in 0..LANES {
-            let v = Complex64::new(nr[l], ni[l]) / Complex64::new(dr[l], di[l]);
-            let (m, d, _) = polar_db(v.re, v.im);
-            mag[l] = m;
-            db[l] = d;
+            mag[l] = polar_db(vre[l], vim[l]).0;
         }
     }
-    (mag, db, arg)
+    (mag, vre, vim)
 }
 
 /// (|v|, 20·log₁₀|v|, arg v) of v = re + j·im: |v| as √(re² + im²) where that neither over-
