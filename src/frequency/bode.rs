@@ -115,10 +115,7 @@ pub fn bode<L: super::SisoLoop + ?Sized>(g: &L, omega: &[f64]) -> Result<Bode> {
 
 pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode> {
     // a reduction without early exit (it vectorises), then the first offender
-    if omega
-        .iter()
-        .fold(false, |bad, &w| bad | !(0.0..f64::INFINITY).contains(&w))
-    {
+    if !all_finite_non_negative(omega) {
         if let Some(&w) = omega.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
             return Err(Error::InvalidParameter {
                 name: "omega",
@@ -265,6 +262,25 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
         out.phase_deg[k] = phase.to_degrees();
     }
     Ok(out)
+}
+
+/// True when every ω is finite and ≥ 0 (−0 included). Arithmetic on four lane accumulators
+/// instead of comparisons with an early exit, so that it vectorises: Σ(ω − ω) is 0 unless
+/// some ω is ±∞ or NaN, and the lane minima are ≥ 0 unless some ω is negative.
+fn all_finite_non_negative(omega: &[f64]) -> bool {
+    let (chunks, rest) = omega.as_chunks::<4>();
+    let (mut nan, mut low) = ([0.0f64; 4], [0.0f64; 4]);
+    for c in chunks {
+        for l in 0..4 {
+            nan[l] += c[l] - c[l];
+            low[l] = low[l].min(c[l]);
+        }
+    }
+    for (l, &w) in rest.iter().enumerate() {
+        nan[l] += w - w;
+        low[l] = low[l].min(w);
+    }
+    (0..4).all(|l| nan[l] == 0.0 && low[l] >= 0.0)
 }
 
 /// Frequencies per chunk of the continuous-time kernel: each step below is written once per
