@@ -195,57 +195,28 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     // `slow_sum` = Σ 1/|a| bounds the sum with d = 0 (∞ with a root on the axis). Next
     // cheapest: over a block of `BLOCK` steps, d is at least the distance from b to the
     // block's whole range of ω, so one sum per block bounds every step in it.
-    const STEP_BOUND: f64 = 2.5;
-    const BLOCK: usize = 32;
     let axis: Vec<(f64, f64)> = zeros
         .iter()
         .chain(&poles)
         .map(|r| (r.re.abs(), r.im))
         .collect();
     let slow_sum: f64 = axis.iter().map(|&(a, _)| 1.0 / a).sum();
-    // Σ a/(a² + d²) with d the distance from b to [lo, hi]; NaN for a root on the axis
-    // inside it (a = d = 0), which fails every `< STEP_BOUND` test.
-    let slope_sum = |lo: f64, hi: f64| -> f64 {
-        let mut sum = 0.0;
-        for &(a, b) in &axis {
-            let d = (lo - b).max(b - hi).max(0.0);
-            sum += a / (a * a + d * d);
-        }
-        sum
-    };
     let mut block: Option<(usize, f64)> = None; // (block index, slope sum over its range)
-                                                // the bound of one step when Δω·Σ 1/|a| is not enough: the block's sum, then the step's
-    let mut slow_step_ok = |k: usize, w0: f64, w: f64, dw: f64| {
-        let b = k / BLOCK;
-        let s = match block {
-            Some((i, s)) if i == b => s,
-            _ => {
-                // the block's steps end at k' ∈ [b·BLOCK, (b+1)·BLOCK) and start one
-                // frequency earlier
-                let range = &omega[(b * BLOCK).saturating_sub(1)..n.min((b + 1) * BLOCK)];
-                let lo = range.iter().copied().fold(f64::INFINITY, f64::min);
-                let hi = range.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                let s = slope_sum(lo, hi);
-                block = Some((b, s));
-                s
-            }
-        };
-        dw * s < STEP_BOUND || dw * slope_sum(w0.min(w), w0.max(w)) < STEP_BOUND
-    };
     let continuous = ts.is_none();
+    // By chunks of `CHUNK` frequencies: first (vectorised) the principal step of arg G from
+    // the previous frequency and whether the cheap bound Δω·Σ 1/|a| allows carrying it, then
+    // the sequential pass that carries the phase or takes the reference.
+    const CHUNK: usize = 64;
     // the previous frequency, its principal arg and its phase (NaN: none yet)
     let (mut w0, mut arg0, mut phase0) = (0.0, 0.0, f64::NAN);
-    for k in 0..n {
-        let w = omega[k];
-        let exact = out.phase_deg[k];
-        let dw = (w - w0).abs();
-        let carry = continuous
-            && exact.is_finite()
-            && phase0.is_finite()
-            && (dw * slow_sum < STEP_BOUND || slow_step_ok(k, w0, w, dw));
-        let phase = if carry {
-            // the principal value of the step (arg0 and exact are in [−π, π])
-            let step = exact - arg0;
+    let mut k0 = 0;
+    while k0 < n {
+        let m = CHUNK.min(n - k0);
+        let (ws, args) = (&omega[k0..k0 + m], &out.phase_deg[k0..k0 + m]);
+        let mut step = [0.0f64; CHUNK];
+        let mut cheap = [false; CHUNK];
+        let principal_step = |exact: f64, previous: f64| {
+            let step = exact - previous;
             let wrap = if step >= PI {
                 2.0 * PI
             } else if step <= -PI {
@@ -253,15 +224,87 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
             } else {
                 0.0
             };
-            phase0 + (step - wrap)
-        } else {
-            let reference = reference(w);
-            exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round()
+            step - wrap
         };
-        (w0, arg0, phase0) = (w, exact, phase);
-        out.phase_deg[k] = phase.to_degrees();
+        step[0] = principal_step(args[0], arg0);
+        cheap[0] = (ws[0] - w0).abs() * slow_sum < STEP_BOUND;
+        for i in 1..m {
+            step[i] = principal_step(args[i], args[i - 1]);
+            cheap[i] = (ws[i] - ws[i - 1]).abs() * slow_sum < STEP_BOUND;
+        }
+        arg0 = args[m - 1];
+        for i in 0..m {
+            let k = k0 + i;
+            let (w, exact) = (omega[k], out.phase_deg[k]);
+            let carry = continuous
+                && exact.is_finite()
+                && phase0.is_finite()
+                && (cheap[i] || slow_step_ok(omega, &axis, &mut block, k, w0));
+            let phase = if carry {
+                phase0 + step[i]
+            } else {
+                let reference = reference(w);
+                exact + 2.0 * PI * ((reference - exact) / (2.0 * PI)).round()
+            };
+            (w0, phase0) = (w, phase);
+            out.phase_deg[k] = phase;
+        }
+        k0 += m;
+    }
+    for p in &mut out.phase_deg {
+        *p = p.to_degrees();
     }
     Ok(out)
+}
+
+/// See [`rational_bode`]: below it, a step of the phase carried between neighbouring
+/// frequencies is the principal value of the step of arg G.
+const STEP_BOUND: f64 = 2.5;
+/// Steps per block of [`slow_step_ok`]'s block bound.
+const BLOCK: usize = 32;
+
+/// Σ a/(a² + d²) over the roots (a, b) = (|Re r|, Im r), d the distance from b to [lo, hi]:
+/// the largest slope of the phase on [lo, hi] (see [`rational_bode`]). NaN for a root on the
+/// axis inside the interval (a = d = 0), which fails every `< STEP_BOUND` test.
+fn slope_sum(axis: &[(f64, f64)], lo: f64, hi: f64) -> f64 {
+    let mut sum = 0.0;
+    for &(a, b) in axis {
+        let d = (lo - b).max(b - hi).max(0.0);
+        sum += a / (a * a + d * d);
+    }
+    sum
+}
+
+/// Whether the step from `w0` to ω = `omega[k]` may be carried when Δω·Σ 1/|a| is too large:
+/// first the slope sum over the whole block of `BLOCK` steps around k (computed once per block,
+/// cached in `block`), then the step's own. Kept out of line: the cheap test passes nearly
+/// always.
+#[cold]
+#[inline(never)]
+fn slow_step_ok(
+    omega: &[f64],
+    axis: &[(f64, f64)],
+    block: &mut Option<(usize, f64)>,
+    k: usize,
+    w0: f64,
+) -> bool {
+    let w = omega[k];
+    let dw = (w - w0).abs();
+    let b = k / BLOCK;
+    let s = match *block {
+        Some((i, s)) if i == b => s,
+        _ => {
+            // the block's steps end at k' ∈ [b·BLOCK, (b+1)·BLOCK) and start one frequency
+            // earlier
+            let range = &omega[(b * BLOCK).saturating_sub(1)..omega.len().min((b + 1) * BLOCK)];
+            let lo = range.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = range.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let s = slope_sum(axis, lo, hi);
+            *block = Some((b, s));
+            s
+        }
+    };
+    dw * s < STEP_BOUND || dw * slope_sum(axis, w0.min(w), w0.max(w)) < STEP_BOUND
 }
 
 /// True when every ω is finite and ≥ 0 (−0 included). Arithmetic on four lane accumulators
@@ -285,7 +328,7 @@ fn all_finite_non_negative(omega: &[f64]) -> bool {
 
 /// Frequencies per chunk of the continuous-time kernel: each step below is written once per
 /// lane on plain arrays, which LLVM turns into vector instructions (two f64 per SSE2
-/// register, four per AVX2 one).
+/// register, four per AVX2 one, eight per AVX-512 one).
 const LANES: usize = 16;
 
 /// |G(jω)|, 20·log₁₀|G(jω)| and the principal arg G(jω) (radians) of G = N/D for every ω,
@@ -294,21 +337,37 @@ const LANES: usize = 16;
 /// to the final `hypot`/`log10`/`atan2`, which are [`super::fastmath`]'s (within 2 ulp of
 /// libm).
 ///
-/// On x86-64 CPUs with AVX2 the same code runs compiled for AVX2 (four f64 per register,
-/// three-operand instructions): the same IEEE operations in the same order (Rust never fuses
-/// a·b + c into an FMA), so the results are identical on every CPU.
+/// On x86-64 CPUs with AVX-512F or AVX2 the same code runs compiled for those (eight or four
+/// f64 per register, three-operand instructions), chosen at run time: the same IEEE
+/// operations in the same order (Rust never fuses a·b + c into an FMA, nor uses approximate
+/// reciprocals), so the results are identical on every CPU.
 fn continuous_kernel(num: &[f64], den: &[f64], omega: &[f64], out: [&mut Vec<f64>; 3]) {
     #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx2") {
-        // SAFETY: `continuous_kernel_avx2` only requires the CPU to support AVX2 (its
-        // `#[target_feature]`), which was detected at run time just above.
-        unsafe { continuous_kernel_avx2(num, den, omega, out) };
-        return;
+    {
+        if std::is_x86_feature_detected!("avx512f") {
+            // SAFETY: `continuous_kernel_avx512` only requires the CPU to support AVX-512F
+            // (its `#[target_feature]`), which was detected at run time just above.
+            unsafe { continuous_kernel_avx512(num, den, omega, out) };
+            return;
+        }
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: `continuous_kernel_avx2` only requires the CPU to support AVX2 (its
+            // `#[target_feature]`), which was detected at run time just above.
+            unsafe { continuous_kernel_avx2(num, den, omega, out) };
+            return;
+        }
     }
     continuous_kernel_body(num, den, omega, out);
 }
 
-/// [`continuous_kernel_body`] compiled for AVX2.
+/// [`continuous_kernel_body`] compiled for AVX-512F (eight f64 per register).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn continuous_kernel_avx512(num: &[f64], den: &[f64], omega: &[f64], out: [&mut Vec<f64>; 3]) {
+    continuous_kernel_body(num, den, omega, out);
+}
+
+/// [`continuous_kernel_body`] compiled for AVX2 (four f64 per register).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn continuous_kernel_avx2(num: &[f64], den: &[f64], omega: &[f64], out: [&mut Vec<f64>; 3]) {
@@ -693,6 +752,65 @@ mod tests {
                     d < 1e-4 || (ts.is_none() && (d - 2.0 * PI).abs() < 1e-4 && w > 2.0),
                     "ts {ts:?} ω {w}: exact {exact} fast {fast}"
                 );
+            }
+        }
+    }
+
+    /// The kernel builds chosen at run time (AVX-512F, AVX2, where the CPU has them) give
+    /// the baseline build's results bit for bit, on random systems and frequencies; and the
+    /// magnitudes are those of `frequency_response` bit for bit.
+    #[test]
+    fn kernel_builds_agree_bit_for_bit() {
+        let mut seed = 0x0123_4567_89AB_CDEFu64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..50 {
+            let coeffs = |n: usize, next: &mut dyn FnMut() -> f64| {
+                (0..n)
+                    .map(|_| (next() - 0.5) * 10f64.powf(6.0 * next() - 3.0))
+                    .collect::<Vec<f64>>()
+            };
+            let nn = 1 + (next() * 6.0) as usize;
+            let nd = nn + (next() * 8.0) as usize;
+            let (mut num, mut den) = (coeffs(nn, &mut next), coeffs(nd, &mut next));
+            num[0] = num[0].abs().max(1e-3);
+            den[0] = den[0].abs().max(1e-3);
+            let g = TransferFunction::new(&num, &den).unwrap();
+            let (num, den) = (g.num().coeffs(), g.den().coeffs());
+            let w: Vec<f64> = (0..37 + case)
+                .map(|_| 10f64.powf(8.0 * next() - 4.0))
+                .collect();
+            let run = |f: &dyn Fn(&[f64], &[f64], &[f64], [&mut Vec<f64>; 3])| {
+                let (mut a, mut b, mut c) = (Vec::new(), Vec::new(), Vec::new());
+                f(num, den, &w, [&mut a, &mut b, &mut c]);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
+                (bits(&a), bits(&b), bits(&c))
+            };
+            let base = run(&|n, d, w, o| continuous_kernel_body(n, d, w, o));
+            assert_eq!(run(&|n, d, w, o| continuous_kernel(n, d, w, o)), base);
+            #[cfg(target_arch = "x86_64")]
+            {
+                if std::is_x86_feature_detected!("avx2") {
+                    // SAFETY: AVX2 detected just above.
+                    let avx2 = run(&|n, d, w, o| unsafe { continuous_kernel_avx2(n, d, w, o) });
+                    assert_eq!(avx2, base, "case {case}");
+                }
+                if std::is_x86_feature_detected!("avx512f") {
+                    // SAFETY: AVX-512F detected just above.
+                    let avx512 = run(&|n, d, w, o| unsafe { continuous_kernel_avx512(n, d, w, o) });
+                    assert_eq!(avx512, base, "case {case}");
+                }
+            }
+            let r = frequency_response(&g, &w);
+            for (k, z) in r.iter().enumerate() {
+                let m2 = z.norm_sqr();
+                if m2.is_finite() && m2 > f64::MIN_POSITIVE {
+                    assert_eq!(base.0[k], m2.sqrt().to_bits(), "case {case}, ω = {}", w[k]);
+                }
             }
         }
     }
