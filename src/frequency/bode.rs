@@ -308,19 +308,19 @@ fn slow_step_ok(
 }
 
 /// True when every ω is finite and ≥ 0 (−0 included). Arithmetic on four lane accumulators
-/// instead of comparisons with an early exit, so that it vectorises: Σ(ω − ω) is 0 unless
+/// instead of comparisons with an early exit, so that it vectorises: Σ 0·ω is 0 unless
 /// some ω is ±∞ or NaN, and the lane minima are ≥ 0 unless some ω is negative.
 fn all_finite_non_negative(omega: &[f64]) -> bool {
     let (chunks, rest) = omega.as_chunks::<4>();
     let (mut nan, mut low) = ([0.0f64; 4], [0.0f64; 4]);
     for c in chunks {
         for l in 0..4 {
-            nan[l] += c[l] - c[l];
+            nan[l] += c[l] * 0.0;
             low[l] = low[l].min(c[l]);
         }
     }
     for (l, &w) in rest.iter().enumerate() {
-        nan[l] += w - w;
+        nan[l] += w * 0.0;
         low[l] = low[l].min(w);
     }
     (0..4).all(|l| nan[l] == 0.0 && low[l] >= 0.0)
@@ -756,6 +756,9 @@ mod tests {
         }
     }
 
+    /// A build of `continuous_kernel_body`.
+    type Kernel = dyn Fn(&[f64], &[f64], &[f64], [&mut Vec<f64>; 3]);
+
     /// The kernel builds chosen at run time (AVX-512F, AVX2, where the CPU has them) give
     /// the baseline build's results bit for bit, on random systems and frequencies; and the
     /// magnitudes are those of `frequency_response` bit for bit.
@@ -784,7 +787,7 @@ mod tests {
             let w: Vec<f64> = (0..37 + case)
                 .map(|_| 10f64.powf(8.0 * next() - 4.0))
                 .collect();
-            let run = |f: &dyn Fn(&[f64], &[f64], &[f64], [&mut Vec<f64>; 3])| {
+            let run = |f: &Kernel| {
                 let (mut a, mut b, mut c) = (Vec::new(), Vec::new(), Vec::new());
                 f(num, den, &w, [&mut a, &mut b, &mut c]);
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();

@@ -2,16 +2,18 @@
 //! several calls side by side (one per lane of a chunk of frequencies) vectorise: every case,
 //! special values included, is a select, never a jump, and no table is indexed.
 //!
-//! Accuracy (the tests below: 10⁶ random arguments each, all quadrants, signed zeros,
-//! subnormals, huge and tiny magnitudes, ±∞ and NaN): within 2 ulp of the libm result, the
-//! bar the tests assert (glibc's `log10` itself is off by up to ~1.6 ulp near 1, where ours is
-//! closer to the correctly rounded value); special values are those of `f64::atan2` and
-//! `f64::log10`. The results do not depend on the
-//! CPU: plain IEEE-754 double arithmetic (Rust never contracts a·b + c into an FMA).
+//! Accuracy: the tests below assert ≤ 2 ulp from the libm result on 10⁶ random arguments
+//! each (all quadrants, signed zeros, subnormals, huge and tiny magnitudes, ±∞ and NaN) and
+//! exactly libm's special values (atan2(±0, −0) = ±π, log10(0) = −∞, …). Measured on 2·10⁶
+//! arguments against glibc: `atan2` ≤ 1 ulp (0.7 % of the arguments differ), `log10` ≤ 2 ulp;
+//! against the correctly rounded value (mpmath, 4·10⁴ arguments): `atan2` ≤ 1.02 ulp,
+//! `log10` ≤ 0.53 ulp (glibc's `log10` itself is off by up to 1.55 ulp near 1). The results
+//! do not depend on the CPU: plain IEEE-754 double arithmetic (Rust never contracts a·b + c
+//! into an FMA).
 //!
-//! The polynomial coefficients are our own Chebyshev fits (mpmath `chebyfit`, 60 digits,
-//! then rounded to f64; the script is in the comments of each table), not copied from a
-//! library; the methods are the classical ones named at each function.
+//! The polynomial coefficients are our own Chebyshev fits (mpmath `chebyfit` at 60 digits,
+//! then rounded to f64; the fitted function and interval are given at each table), not
+//! copied from a library; the methods are the classical ones named at each function.
 
 /// atan(u) = u + u·z·P(z), z = u², for |u| ≤ 7/16: P(z) = (atan(√z)/√z − 1)/z fitted by a
 /// degree-11 Chebyshev expansion on [0, (7/16)²] (mpmath `chebyfit(P, [0, 0.19140625], 12)`);
@@ -99,7 +101,7 @@ fn select(m: bool, a: f64, b: f64) -> f64 {
 
 /// atan2(y, x), the principal arg of x + jy in [−π, π], with the special values of
 /// [`f64::atan2`] (atan2(±0, −0) = ±π, atan2(±0, +0) = ±0, atan2(±∞, ±∞) = ±π/4 or ±3π/4,
-/// NaN in → NaN out) and within 1 ulp of it.
+/// NaN in → NaN out) and within 2 ulp of it (see the module docs for the measured error).
 ///
 /// Method (the classical argument reduction of Cody & Waite, *Software Manual for the
 /// Elementary Functions*, 1980, ch. 11, with the break points of fdlibm's `atan`):
@@ -138,7 +140,8 @@ pub(crate) fn atan2(y: f64, x: f64) -> f64 {
 }
 
 /// log₁₀ x with the special values of [`f64::log10`] (−∞ at ±0, NaN below 0 and for NaN, +∞
-/// at +∞) and within 1 ulp of it, subnormal x included.
+/// at +∞) and within 2 ulp of it, subnormal x included (see the module docs for the measured
+/// error).
 ///
 /// Method (the fdlibm / FreeBSD `log10` scheme): x = 2^k·m with m ∈ [√2/2, √2), f = m − 1
 /// (exact), s = f/(2 + f), log(1 + f) = f − f²/2 + s·(f²/2 + z·P(z)) with z = s²; the
@@ -236,10 +239,10 @@ mod tests {
         }
     }
 
-    /// Within 1 ulp of libm over 10⁶ random argument pairs (all quadrants, signed zeros,
+    /// Within 2 ulp of libm over 10⁶ random argument pairs (all quadrants, signed zeros,
     /// subnormals, 1e−320 … 1e310, ±∞, NaN) and exact on the special values.
     #[test]
-    fn atan2_within_one_ulp_of_libm() {
+    fn atan2_within_two_ulp_of_libm() {
         let specials = [
             0.0,
             -0.0,
@@ -257,14 +260,16 @@ mod tests {
         for &y in &specials {
             for &x in &specials {
                 let (a, b) = (atan2(y, x), y.atan2(x));
+                // zeros, infinities, NaN: exactly libm's value (sign of zero included)
+                let special = |v: f64| v == 0.0 || !v.is_finite();
+                let exact = a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
                 assert!(
-                    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()) || ulps(a, b) <= 2.0,
+                    exact || (!special(y) && !special(x) && ulps(a, b) <= 2.0),
                     "atan2({y:e}, {x:e}) = {a:e}, libm {b:e}"
                 );
             }
         }
         let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
-        let mut worst = 0.0f64;
         for _ in 0..1_000_000 {
             let (y, x) = (rng.any(), rng.any());
             let e = ulps(atan2(y, x), y.atan2(x));
@@ -274,7 +279,6 @@ mod tests {
                 atan2(y, x),
                 y.atan2(x)
             );
-            worst = worst.max(e);
         }
         // ratios near the break points 7/16 and 11/16 and 1, where the reduction changes
         for i in 0..200_000 {
@@ -288,13 +292,12 @@ mod tests {
                 );
             }
         }
-        assert!(worst <= 2.0);
     }
 
-    /// Within 1 ulp of libm over 10⁶ random arguments (every exponent, subnormals, near 1,
+    /// Within 2 ulp of libm over 10⁶ random arguments (every exponent, subnormals, near 1,
     /// near √2 where the reduction switches), exact on 0, −0, ∞, −∞, NaN and negatives.
     #[test]
-    fn log10_within_one_ulp_of_libm() {
+    fn log10_within_two_ulp_of_libm() {
         for x in [
             0.0,
             -0.0,
