@@ -90,6 +90,11 @@ pub struct Bode {
 /// 180° for a negative high-frequency gain), which is continuous in ω: integrators start at
 /// −90° each, a first-order lag ends at −90°, and no ±360° jumps appear.
 ///
+/// |G| is that of [`frequency_response`] bit for bit; the principal arg and the log₁₀ of the
+/// dB come from the crate's own branch-free `atan2` and `log10` (within 2 ulp of libm's; in
+/// continuous time the frequencies go through a vectorised kernel, built for AVX-512F or AVX2
+/// where the CPU has them, with identical results on every CPU).
+///
 /// # Errors
 /// [`Error::InvalidParameter`] for a negative or non-finite frequency; [`Error::NotConverged`]
 /// from the root finder (not seen in practice).
