@@ -174,8 +174,9 @@ pub(super) fn rational_bode(g: &TransferFunction, omega: &[f64]) -> Result<Bode>
     }
     // The branch reference only has to be right to within ±π: it is a sum of continuous
     // factor phases (conjugate pairs merged into one quadratic factor) from a polynomial
-    // arctangent accurate to 2e-5 rad, so one exact `atan2` per frequency (of G itself) is
-    // left. Beyond 10⁴ factors the approximation errors could add up: exact then.
+    // arctangent accurate to 2e-5 rad, so one exact `atan2` per frequency (of G itself, in
+    // the kernel) is left, and the reference is needed only where the phase cannot be
+    // carried (below). Beyond 10⁴ factors the approximation errors could add up: exact then.
     let zf = Factors::new(&zeros);
     let pf = Factors::new(&poles);
     let exact_reference = zeros.len() + poles.len() > 10_000;
