@@ -145,6 +145,9 @@ pub(super) struct Frame {
     /// N(jx) and D(jx) split into polynomials in x².
     n_split: JwSplit,
     d_split: JwSplit,
+    /// |N(jx)|² and |D(jx)|² in x², shared by the crossing and sensitivity conditions;
+    /// `None` if forming them overflowed.
+    abs2: Option<(Polynomial, Polynomial)>,
 }
 
 impl Frame {
@@ -160,9 +163,12 @@ impl Frame {
                 )
             }
         };
+        let (n_split, d_split) = (JwSplit::of(&num), JwSplit::of(&den));
+        let abs2 = n_split.abs2().ok().zip(d_split.abs2().ok());
         Frame {
-            n_split: JwSplit::of(&num),
-            d_split: JwSplit::of(&den),
+            n_split,
+            d_split,
+            abs2,
             num,
             den,
             ts,
@@ -175,6 +181,19 @@ impl Frame {
             None => x,
             Some(ts) => 2.0 * x.atan() / ts,
         }
+    }
+
+    /// (|N(jx)|², |D(jx)|²) as polynomials in x².
+    ///
+    /// # Errors
+    /// [`Error::Overflow`] when a coefficient exceeded f64.
+    fn abs2(&self) -> Result<(&Polynomial, &Polynomial)> {
+        self.abs2
+            .as_ref()
+            .map(|(n, d)| (n, d))
+            .ok_or(Error::Overflow {
+                what: "|N(jω)|² or |D(jω)|² of the loop (for its margins)",
+            })
     }
 
     /// The frame frequency of ω in rad/s (the inverse of [`Frame::omega`]).
@@ -383,7 +402,8 @@ fn phase_crossings(f: &Frame) -> Result<Vec<f64>> {
 
 /// Frame frequencies x > 0 where |L(jx)| = 1: |N|² − |D|², a polynomial in x².
 pub(super) fn gain_crossings(f: &Frame) -> Result<Vec<f64>> {
-    let p = f.n_split.abs2()?.try_sub(&f.d_split.abs2()?)?;
+    let (n2, d2) = f.abs2()?;
+    let p = n2.try_sub(d2)?;
     let g = |x: f64| {
         let s = Complex64::new(0.0, x);
         f.num.eval_complex(s).norm() - f.den.eval_complex(s).norm()
@@ -431,10 +451,10 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
 /// a = |D|² and c = |N + D|² − |D|² = |N|² + 2·Re(N·conj D) as polynomials in x², c formed
 /// directly (not as a difference of nearly equal polynomials where |1 + L| ≈ 1).
 fn sensitivity_parts(f: &Frame) -> Result<(Polynomial, Polynomial)> {
-    let a = f.d_split.abs2()?;
+    let (n2, d2) = f.abs2()?;
     let cross = f.n_split.re_times_conj(&f.d_split)?.try_scale(2.0)?;
-    let c = f.n_split.abs2()?.try_add(&cross)?;
-    Ok((a, c))
+    let c = n2.try_add(&cross)?;
+    Ok((d2.clone(), c))
 }
 
 /// A slope of |1 + L(jx)| with its sign (positive where it rises): d/dy ln|M|² − d/dy ln|D|²
