@@ -355,6 +355,26 @@ fn level_set_stability_margin_equals_the_classified_minimum() {
         let (Ok(a), Ok(m)) = (all_margins(&l), margins(&l)) else {
             continue;
         };
+        // Ms (level sets where |1 + L| has an interior minimum below its end values, the
+        // classification otherwise) is the largest of 1/SM and |S| at the two ends
+        let ms = max_sensitivity(&l).unwrap().ms;
+        let top = l.sample_time().map_or(1e12, |ts| std::f64::consts::PI / ts);
+        let ends = kendali::frequency::frequency_response(&l, &[0.0, top]);
+        let expected = (1.0 / m.stability_margin)
+            .max(1.0 / (ends[0] + 1.0).norm())
+            .max(1.0 / (ends[1] + 1.0).norm());
+        // (the ends from expanded z-polynomials carry up to ~1e-5 of rounding near z = 1)
+        let tol = if l.sample_time().is_some() {
+            1e-4
+        } else {
+            1e-9
+        };
+        if expected.is_finite() {
+            assert!(
+                (ms - expected).abs() <= tol * expected,
+                "{l}: Ms {ms:e}, expected {expected:e}"
+            );
+        }
         let classified = a
             .sensitivity_peaks
             .iter()

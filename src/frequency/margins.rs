@@ -915,6 +915,14 @@ pub fn max_sensitivity<L: super::SisoLoop + ?Sized>(l: &L) -> Result<MaxSensitiv
 
 fn rational_max_sensitivity(l: &TransferFunction) -> Result<MaxSensitivity> {
     let f = Frame::of(l);
+    // an interior minimum of |1 + L| below both end values is the peak of |S|: the level
+    // sets find it with polynomials of half the degree of the critical-point condition
+    if let Some((x, v)) = stability_margin_level_set(&f, &[])? {
+        return Ok(MaxSensitivity {
+            ms: 1.0 / v,
+            frequency: f.omega(x),
+        });
+    }
     // |S| = |D|/|N + D|, finite at the poles of L (where S = 0).
     let s_abs = |x: f64| 1.0 / distance(&f, x);
     let mut best = MaxSensitivity {
