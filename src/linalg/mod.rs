@@ -83,23 +83,7 @@ fn balance_companion(row: &mut [f64], sub: &mut [f64]) {
             } else {
                 sub[i].abs()
             };
-            if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
-                continue;
-            }
-            let s = c + r;
-            let mut f = 1.0f64;
-            let (mut cc, mut rr) = (c, r);
-            while cc < rr / 2.0 && f < 1e150 {
-                cc *= 2.0;
-                rr /= 2.0;
-                f *= 2.0;
-            }
-            while cc >= rr * 2.0 && f > 1e-150 {
-                cc /= 2.0;
-                rr *= 2.0;
-                f /= 2.0;
-            }
-            if cc + rr < 0.95 * s {
+            if let Some(f) = balance_factor(c, r) {
                 converged = false;
                 // column i times f, row i over f (the diagonal entry (0, 0) is unchanged)
                 if i > 0 {
@@ -281,6 +265,29 @@ fn balance(m: &mut DMatrix<f64>) {
     balance_scaling(m);
 }
 
+/// The Parlett–Reinsch power-of-two factor f for a line with off-diagonal column sum `c` and
+/// row sum `r` (scaling the column by f and the row by 1/f brings them within a factor 2),
+/// or `None` when it would not lower c + r by 5 % (or a sum is zero or not finite).
+fn balance_factor(c: f64, r: f64) -> Option<f64> {
+    if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
+        return None;
+    }
+    let s = c + r;
+    let mut f = 1.0f64;
+    let (mut cc, mut rr) = (c, r);
+    while cc < rr / 2.0 && f < 1e150 {
+        cc *= 2.0;
+        rr /= 2.0;
+        f *= 2.0;
+    }
+    while cc >= rr * 2.0 && f > 1e-150 {
+        cc /= 2.0;
+        rr *= 2.0;
+        f /= 2.0;
+    }
+    (cc + rr < 0.95 * s).then_some(f)
+}
+
 /// [`balance`], returning the scaling `d`: the balanced matrix is `diag(d)⁻¹·M·diag(d)`.
 pub(crate) fn balance_scaling(m: &mut DMatrix<f64>) -> Vec<f64> {
     let n = m.nrows();
@@ -296,23 +303,7 @@ pub(crate) fn balance_scaling(m: &mut DMatrix<f64>) -> Vec<f64> {
                     r += m[(i, j)].abs();
                 }
             }
-            if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
-                continue;
-            }
-            let s = c + r;
-            let mut f = 1.0f64;
-            let (mut cc, mut rr) = (c, r);
-            while cc < rr / 2.0 && f < 1e150 {
-                cc *= 2.0;
-                rr /= 2.0;
-                f *= 2.0;
-            }
-            while cc >= rr * 2.0 && f > 1e-150 {
-                cc /= 2.0;
-                rr *= 2.0;
-                f /= 2.0;
-            }
-            if cc + rr < 0.95 * s {
+            if let Some(f) = balance_factor(c, r) {
                 converged = false;
                 d[i] *= f;
                 for j in 0..n {
