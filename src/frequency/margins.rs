@@ -145,6 +145,9 @@ pub(super) struct Frame {
     /// N(jx) and D(jx) split into polynomials in x².
     n_split: JwSplit,
     d_split: JwSplit,
+    /// M(jx) = N(jx) + D(jx) split likewise (the sensitivity slope); `None` if N + D
+    /// overflowed.
+    m_split: Option<JwSplit>,
     /// |N(jx)|² and |D(jx)|² in x², shared by the crossing and sensitivity conditions;
     /// `None` if forming them overflowed.
     abs2: Option<(Polynomial, Polynomial)>,
@@ -165,9 +168,11 @@ impl Frame {
         };
         let (n_split, d_split) = (JwSplit::of(&num), JwSplit::of(&den));
         let abs2 = n_split.abs2().ok().zip(d_split.abs2().ok());
+        let m_split = num.try_add(&den).ok().map(|m| JwSplit::of(&m));
         Frame {
             n_split,
             d_split,
+            m_split,
             abs2,
             num,
             den,
@@ -194,6 +199,16 @@ impl Frame {
             .ok_or(Error::Overflow {
                 what: "|N(jω)|² or |D(jω)|² of the loop (for its margins)",
             })
+    }
+
+    /// M = N + D split into polynomials in x².
+    ///
+    /// # Errors
+    /// [`Error::Overflow`] when N + D exceeded f64.
+    fn m_split(&self) -> Result<&JwSplit> {
+        self.m_split.as_ref().ok_or(Error::Overflow {
+            what: "N + D of the loop (for its sensitivity)",
+        })
     }
 
     /// The frame frequency of ω in rad/s (the inverse of [`Frame::omega`]).
@@ -436,10 +451,10 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
     let (a, c) = sensitivity_parts(f)?;
     let t = c
         .try_derivative()?
-        .try_mul(&a)?
+        .try_mul(a)?
         .try_sub(&c.try_mul(&a.try_derivative()?)?)?;
-    let m = JwSplit::of(&f.num.try_add(&f.den)?);
-    let slope = |x: f64| sensitivity_slope(f, &m, x);
+    let m = f.m_split()?;
+    let slope = |x: f64| sensitivity_slope(f, m, x);
     let mut w: Vec<f64> = roots_in_square(&t)?
         .into_iter()
         .map(|x| refine(&slope, x))
@@ -450,11 +465,10 @@ fn sensitivity_critical(f: &Frame) -> Result<Vec<f64>> {
 
 /// a = |D|² and c = |N + D|² − |D|² = |N|² + 2·Re(N·conj D) as polynomials in x², c formed
 /// directly (not as a difference of nearly equal polynomials where |1 + L| ≈ 1).
-fn sensitivity_parts(f: &Frame) -> Result<(Polynomial, Polynomial)> {
+fn sensitivity_parts(f: &Frame) -> Result<(&Polynomial, Polynomial)> {
     let (n2, d2) = f.abs2()?;
     let cross = f.n_split.re_times_conj(&f.d_split)?.try_scale(2.0)?;
-    let c = n2.try_add(&cross)?;
-    Ok((d2.clone(), c))
+    Ok((d2, n2.try_add(&cross)?))
 }
 
 /// A slope of |1 + L(jx)| with its sign (positive where it rises): d/dy ln|M|² − d/dy ln|D|²
@@ -498,10 +512,9 @@ const LEVEL_MARGIN: f64 = 1e-13;
 /// settle in 32 rounds): the caller classifies the critical points instead. The roots only
 /// propose intervals; every value kept is |N + D|/|D| evaluated directly.
 fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f64)>> {
-    let m = JwSplit::of(&f.num.try_add(&f.den)?);
+    let m = f.m_split()?;
+    // (a, c and the level polynomials below come from checked operations: finite)
     let (a, c) = sensitivity_parts(f)?;
-    check_polynomial(&a)?;
-    check_polynomial(&c)?;
     let at_zero = distance(f, 0.0);
     let at_infinity = high_frequency_distance(f);
     let (mut best_x, mut best) = (f64::NAN, f64::INFINITY);
@@ -519,7 +532,7 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
     // downhill from the lowest seed first: when that reaches the global minimum (the usual
     // case, near the crossover) the first level set is already the certificate
     if best_x.is_finite() {
-        if let Some((x, v)) = descend(f, &m, best_x) {
+        if let Some((x, v)) = descend(f, m, best_x) {
             if v < best {
                 (best_x, best) = (x, v);
             }
@@ -538,7 +551,6 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
         if e.is_zero() || e.degree() == 0 {
             return Ok(None);
         }
-        check_polynomial(&e)?;
         // proposals only (near-real roots too: on ill-conditioned loops a crossing can come
         // out as a complex pair); each interval is judged by |1 + L| at its midpoint
         let mut roots: Vec<f64> = real_roots_within(&e, 1e-2)?
@@ -556,7 +568,7 @@ fn stability_margin_level_set(f: &Frame, seeds: &[f64]) -> Result<Option<(f64, f
             if v.is_nan() || v >= gamma {
                 continue;
             }
-            let (x, v) = local_minimum(f, &m, w[0], w[1]).unwrap_or((mid, v));
+            let (x, v) = local_minimum(f, m, w[0], w[1]).unwrap_or((mid, v));
             if v < best {
                 (best_x, best) = (x, v);
                 improved = true;

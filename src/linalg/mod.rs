@@ -42,15 +42,11 @@ pub(crate) fn companion_eigenvalues(monic: &[f64]) -> Result<Vec<Complex64>> {
     // row[j] = entry (0, j); sub[i] = entry (i, i − 1) for i ≥ 1 (sub[0] unused)
     let mut row: Vec<f64> = monic[1..].iter().map(|a| -a).collect();
     let mut sub = vec![1.0f64; n];
-    let big = row.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-    let unscale = if (2f64.powi(-400)..2f64.powi(400)).contains(&big) {
-        0
-    } else {
-        let e = big.log2().round() as i32;
-        row.iter_mut().for_each(|v| *v = pow2_mul(*v, -e));
-        sub.iter_mut().for_each(|v| *v = pow2_mul(*v, -e));
-        e
-    };
+    let unscale = unit_exponent(row.iter().fold(1.0f64, |m, v| m.max(v.abs())));
+    if unscale != 0 {
+        row.iter_mut().for_each(|v| *v = pow2_mul(*v, -unscale));
+        sub.iter_mut().for_each(|v| *v = pow2_mul(*v, -unscale));
+    }
     balance_companion(&mut row, &mut sub);
     let build = || {
         let mut h = DMatrix::zeros(n, n);
@@ -114,13 +110,19 @@ pub(crate) fn pow2_mul(x: f64, e: i32) -> f64 {
 /// beyond 2^±400, and returns the exponent that undoes it (0 if unscaled). Eigenvalues scale
 /// with the matrix, so eigenvalues of 1e300-sized matrices are computed without overflow.
 fn scale_to_unit(m: &mut DMatrix<f64>) -> i32 {
-    let big = m.amax();
+    let e = unit_exponent(m.amax());
+    if e != 0 {
+        m.apply(|v| *v = pow2_mul(*v, -e));
+    }
+    e
+}
+
+/// The exponent e with 2⁻ᵉ·`big` near 1 when `big` is beyond 2^±400, else 0 (no scaling).
+fn unit_exponent(big: f64) -> i32 {
     if !(big > 0.0 && big.is_finite()) || (2f64.powi(-400)..2f64.powi(400)).contains(&big) {
         return 0;
     }
-    let e = big.log2().round() as i32;
-    m.apply(|v| *v = pow2_mul(*v, -e));
-    e
+    big.log2().round() as i32
 }
 
 /// Eigenvalues of a scaled matrix moved back; [`Error::Overflow`] if one exceeds f64.
